@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(PolySeg VERSION 0.1.0 DESCRIPTION "Population-balance engine for size segregation in polydisperse granular flows" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Only pbe/ is needed to embed the moment-inversion core; the rest needs SUNDIALS & co.
+option(POLYSEG_PBE_ONLY "Build only the standalone pbe core library" OFF)
+option(POLYSEG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POLYSEG_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+
+set(POLYSEG_WARNINGS -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_subdirectory(pbe)
+
+if(NOT POLYSEG_PBE_ONLY)
+  find_package(SUNDIALS 6.4 REQUIRED)
+  find_package(tomlplusplus REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_subdirectory(integrators)
+  add_subdirectory(transport)
+  add_subdirectory(rheology)
+  add_subdirectory(dem)
+  add_subdirectory(cases)
+  add_subdirectory(cli)
+endif()
+
+if(POLYSEG_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(POLYSEG_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

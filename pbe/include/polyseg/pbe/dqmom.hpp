@@ -1,0 +1,61 @@
+#pragma once
+// DQMOM source terms (thesis Eqs. 5.16-5.24, Appendix A.3-A.4).
+//
+// For n nodes with weights phi_a, nodes xi_a and chi_a = D phi_a grad(xi_a).grad(xi_a)
+// (Eq. 5.22), the sources c^phi_a, c^sigma_a of the weight and weighted-node equations
+// (Eqs. 5.17, 5.18) solve the 2n x 2n system of Eq. 5.20, k = 0..2n-1:
+//   sum_a (1 - k) xi_a^k c^phi_a + k xi_a^(k-1) c^sigma_a = k (k - 1) sum_a chi_a xi_a^(k-2).
+// The node source of Eq. 5.24 is c^xi_a = (c^sigma_a - xi_a c^phi_a + 2 psi_a) / phi_a with
+// psi_a = D grad(phi_a).grad(xi_a).
+//
+// The system is solved in centred and scaled node coordinates (the sources of phi and of
+// the node are shift invariant; c^sigma transforms as sigma does), by partial-pivot LU.
+// Singular cases, never NaN/Inf:
+//  - nodes closer than `merge_tolerance` times the node spread (or all equal) are merged
+//    into clusters; the 2m x 2m system of the m clusters is solved and each cluster's sources
+//    are shared among its members in proportion to their weights; status `merged`.
+//  - if the (clustered) system's reciprocal condition estimate is below `min_rcond`, the
+//    sources are set to zero; status `singular`.
+//  - a node whose weight is <= `min_weight` gets c^xi = 0 (its node is undefined).
+#include <span>
+
+#include "polyseg/pbe/config.hpp"
+
+namespace polyseg::pbe {
+
+enum class DqmomStatus { solved, merged, singular, invalid_input };
+const char* to_string(DqmomStatus status);
+
+class DqmomSolver {
+ public:
+  explicit DqmomSolver(double merge_tolerance = 1e-6, double min_rcond = 1e-14,
+                       double min_weight = 1e-300);
+
+  /// psi may be empty (treated as zero). All spans of the same length n in [1, kMaxNodes].
+  /// Never throws, never allocates.
+  DqmomSolver& compute(std::span<const double> weights, std::span<const double> nodes,
+                       std::span<const double> chi, std::span<const double> psi = {});
+
+  DqmomStatus info() const { return status_; }
+  int size() const { return static_cast<int>(c_phi_.size()); }
+  const NodeVector& c_phi() const { return c_phi_; }
+  const NodeVector& c_sigma() const { return c_sigma_; }
+  const NodeVector& c_xi() const { return c_xi_; }
+  /// Estimate of the 1-norm condition number of the (scaled, clustered) system.
+  double condition() const { return condition_; }
+  /// Number of distinct node clusters the system was solved for.
+  int clusters() const { return clusters_; }
+
+ private:
+  double merge_tolerance_, min_rcond_, min_weight_;
+  DqmomStatus status_ = DqmomStatus::invalid_input;
+  double condition_ = 0.0;
+  int clusters_ = 0;
+  NodeVector c_phi_, c_sigma_, c_xi_;
+};
+
+/// Closed form of Eq. 5.21 for n = 2 (checked against the general solve in the tests).
+void dqmom_two_node_closed_form(double xi1, double xi2, double chi1, double chi2,
+                                double& c_phi1, double& c_sigma1);
+
+}  // namespace polyseg::pbe

@@ -1,0 +1,71 @@
+#pragma once
+// Moment inversion: moments M_0..M_{2n-1} -> n-node Gauss quadrature (nodes xi_a, weights
+// phi_a), by the product-difference algorithm (Gordon 1968) or the Wheeler algorithm (1974).
+// Both build the Jacobi matrix of the recurrence of the orthogonal polynomials; nodes and
+// weights come from its symmetric tridiagonal eigenproblem (Golub-Welsch).
+//
+// Conditioning: the moments are first centred on the mean and scaled by the standard
+// deviation, xi = mean + spread * eta; the algorithms run on the eta-moments and the nodes
+// are mapped back. Moments on the boundary of moment space (e.g. a monodisperse PSD asked for
+// two nodes) give the largest exact quadrature with fewer nodes and status `reduced`; never
+// NaN. Usage, Eigen-style (allocate once, then compute per cell without heap allocation):
+//
+//   QuadratureInverter inverter(InversionMethod::wheeler);
+//   inverter.compute(moments, 2);
+//   if (inverter.info() != InversionStatus::non_realizable) use(inverter.nodes(), ...);
+#include <span>
+#include <string>
+
+#include "polyseg/pbe/config.hpp"
+#include "polyseg/pbe/realizability.hpp"
+
+namespace polyseg::pbe {
+
+enum class InversionMethod { product_difference, wheeler };
+
+enum class InversionStatus {
+  success,         ///< n nodes as requested
+  reduced,         ///< boundary of moment space: fewer nodes, exact for the moments used
+  non_realizable,  ///< no quadrature with positive weights; nodes()/weights() are empty
+  invalid_input    ///< NaN/Inf, M_0 <= 0, too few moments, n out of [1, kMaxNodes]
+};
+
+const char* to_string(InversionMethod method);
+const char* to_string(InversionStatus status);
+/// "pd" / "product-difference" / "wheeler"; throws InputError listing the valid names.
+InversionMethod parse_inversion_method(const std::string& name);
+
+class QuadratureInverter {
+ public:
+  explicit QuadratureInverter(InversionMethod method = InversionMethod::wheeler,
+                              double boundary_tolerance = 1e-10);
+
+  /// Inverts moments[0 .. 2 n - 1] (extra moments are ignored). Returns *this. Never throws,
+  /// never allocates; the outcome is in info() and message().
+  QuadratureInverter& compute(std::span<const double> moments, int nodes);
+
+  InversionStatus info() const { return status_; }
+  InversionMethod method() const { return method_; }
+  int requested_nodes() const { return requested_; }
+  /// Nodes actually produced (<= requested; 0 when non-realizable or invalid).
+  int size() const { return static_cast<int>(nodes_.size()); }
+  /// Sorted ascending; weights in the same order.
+  const NodeVector& nodes() const { return nodes_; }
+  const NodeVector& weights() const { return weights_; }
+  /// Jacobi matrix of the (unscaled) recurrence: diagonal a_0..a_{m-1}, off-diagonal
+  /// sqrt(b_1)..sqrt(b_{m-1}).
+  const NodeVector& jacobi_diagonal() const { return jacobi_diagonal_; }
+  const NodeVector& jacobi_offdiagonal() const { return jacobi_offdiagonal_; }
+  /// Empty on success, otherwise why (the first failing condition or the invalid input).
+  const char* message() const { return message_; }
+
+ private:
+  InversionMethod method_;
+  double boundary_tolerance_;
+  InversionStatus status_ = InversionStatus::invalid_input;
+  int requested_ = 0;
+  NodeVector nodes_, weights_, jacobi_diagonal_, jacobi_offdiagonal_;
+  char message_[160] = {};
+};
+
+}  // namespace polyseg::pbe

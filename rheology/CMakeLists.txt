@@ -1,0 +1,1 @@
+# rheology: filled in by its issue.

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs PolySeg's build and run dependencies from Debian's packages (as root).
+set -euo pipefail
+packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libfftw3-dev libgtest-dev
+  libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev python3 python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
