@@ -1,0 +1,67 @@
+// polyseg run: integrate a chute scene and write its outputs.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "polyseg/cases/runner.hpp"
+
+namespace polyseg::cli {
+namespace {
+
+struct RunCommandOptions {
+  std::string scene;
+  std::string out;
+  std::vector<std::string> overrides;
+  bool restart = false;
+  bool quiet = false;
+  bool no_profiles = false;
+};
+
+void run_run(const RunCommandOptions& options) {
+  cases::RunOptions run;
+  run.scene_file = options.scene;
+  run.overrides = options.overrides;
+  run.output_directory = options.out;
+  run.restart = options.restart;
+  run.progress = !options.quiet;
+  run.write_profiles = !options.no_profiles;
+  cases::RunSummary s = cases::run_scene(run);
+  std::printf("scene              %s\n", s.scene.c_str());
+  std::printf("simulated          t = %.6g s -> %.6g s\n", s.start_time, s.end_time);
+  std::printf("wall time          %.3f s\n", s.wall_seconds);
+  std::printf(
+      "steps              %ld (rhs: %ld explicit, %ld implicit; %ld Jacobians; %ld error-test and "
+      "%ld convergence failures)\n",
+      s.steps, s.integrator.explicit_rhs_evals, s.integrator.implicit_rhs_evals,
+      s.integrator.jacobian_evals, s.integrator.error_test_failures,
+      s.integrator.convergence_failures);
+  std::printf(
+      "conservation       total M0 drift %.3e, M1 drift %.3e (relative); M2 %.3e, M3 %.3e\n",
+      s.m0_relative_drift, s.m1_relative_drift, s.m2_relative_drift, s.m3_relative_drift);
+  std::printf("positivity         min weight %.3e; nodes in [%.6g, %.6g] m; clipped values %ld\n",
+              s.min_weight, s.min_node, s.max_node, s.clipped_values);
+  std::printf(
+      "DQMOM sources      %ld merged-node and %ld singular cell solves (summed over outputs)\n",
+      s.merged_source_cells, s.singular_source_cells);
+  std::printf("outputs            %s (layers.csv, profiles/, vtk/, summary.json)\n",
+              options.out.c_str());
+}
+
+}  // namespace
+
+void register_run(CLI::App& app, Action& action) {
+  auto options = std::make_shared<RunCommandOptions>();
+  CLI::App* command = app.add_subcommand("run", "Run a chute scene (TOML) and write its outputs");
+  command->add_option("scene", options->scene, "Scene file, e.g. cases/periodic_chute.toml")
+      ->required();
+  command->add_option("--out,-o", options->out, "Output directory")->required();
+  command->add_option("--set", options->overrides,
+                      "Override a scene key: section.key=value (repeatable)");
+  command->add_flag("--restart", options->restart, "Continue from OUT/checkpoint.bin");
+  command->add_flag("--quiet,-q", options->quiet, "No progress bar");
+  command->add_flag("--no-profiles", options->no_profiles,
+                    "Write only layers.csv and summary.json");
+  command->callback([options, &action] { action = [options] { run_run(*options); }; });
+}
+
+}  // namespace polyseg::cli

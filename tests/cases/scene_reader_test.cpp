@@ -1,0 +1,132 @@
+// Scene files: every bad input names the file, line, key and what is allowed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "polyseg/cases/scene.hpp"
+#include "polyseg/cases/scene_reader.hpp"
+
+namespace fs = std::filesystem;
+using polyseg::cases::load_scene;
+using polyseg::cases::SceneError;
+
+namespace {
+
+class SceneFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("polyseg_scene_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    std::ofstream psd(dir_ / "psd.csv");
+    psd << "# two classes\ndiameter_m,volume_fraction\n1.0e-3,0.4\n2.0e-3,0.6\n";
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& body) {
+    fs::path file = dir_ / "scene.toml";
+    std::ofstream(file) << body;
+    return file;
+  }
+
+  static std::string minimal(const std::string& extra_geometry = "",
+                             const std::string& extra = "") {
+    return "[scene]\nname = \"t\"\n"
+           "[geometry]\ndepth = \"15 mm\"\ninclination = \"30 deg\"\ncells_z = 10\n" +
+           extra_geometry +
+           "[psd]\nnodes = 2\n"
+           "[initial]\ntype = \"well_mixed\"\nclasses = \"psd.csv\"\n"
+           "[flow]\ntype = \"prescribed\"\nshear_rate = 100.0\n"
+           "[segregation]\ntype = \"none\"\n"
+           "[diffusivity]\ntype = \"none\"\n"
+           "[output]\nend_time = 1.0\n" +
+           extra;
+  }
+
+  std::string error_of(const std::string& body, const std::vector<std::string>& overrides = {}) {
+    try {
+      load_scene(write(body), overrides);
+    } catch (const SceneError& error) {
+      return error.what();
+    }
+    return "";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(SceneFile, MinimalSceneReadsUnitsIntoSI) {
+  auto scene = load_scene(write(minimal()));
+  EXPECT_DOUBLE_EQ(scene.geometry.depth, 0.015);
+  EXPECT_NEAR(scene.geometry.inclination, M_PI / 6.0, 1e-15);
+  EXPECT_EQ(scene.geometry.cells_z, 10);
+  ASSERT_EQ(scene.initial.lower.diameters.size(), 2u);
+  EXPECT_DOUBLE_EQ(scene.initial.lower.fractions[1], 0.6);
+  // Default layers: the thesis's three 4 mm layers.
+  ASSERT_EQ(scene.output.layers.size(), 3u);
+  EXPECT_DOUBLE_EQ(scene.output.layers[0].top, 0.004);
+  EXPECT_NEAR(scene.output.layers[2].bottom, 0.011, 1e-15);
+}
+
+TEST_F(SceneFile, UnknownKeyIsNamedWithItsLine) {
+  std::string message = error_of(minimal("celz_x = 4\n"));
+  EXPECT_NE(message.find("scene.toml:7"), std::string::npos) << message;
+  EXPECT_NE(message.find("geometry.celz_x"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown key"), std::string::npos) << message;
+}
+
+TEST_F(SceneFile, WrongUnitListsAllowedUnits) {
+  std::string body = minimal();
+  body.replace(body.find("\"15 mm\""), 7, "\"15 s\"");
+  std::string message = error_of(body);
+  EXPECT_NE(message.find("geometry.depth"), std::string::npos) << message;
+  EXPECT_NE(message.find("not a unit of length"), std::string::npos) << message;
+  EXPECT_NE(message.find("mm"), std::string::npos) << message;
+}
+
+TEST_F(SceneFile, OutOfRangeGivesAllowedRange) {
+  std::string message = error_of(minimal(), {"geometry.inclination=\"95 deg\""});
+  EXPECT_NE(message.find("geometry.inclination"), std::string::npos) << message;
+  EXPECT_NE(message.find("allowed"), std::string::npos) << message;
+}
+
+TEST_F(SceneFile, MissingKeyIsNamed) {
+  std::string body = minimal();
+  body.erase(body.find("cells_z = 10\n"), 13);
+  std::string message = error_of(body);
+  EXPECT_NE(message.find("geometry.cells_z"), std::string::npos) << message;
+  EXPECT_NE(message.find("required"), std::string::npos) << message;
+}
+
+TEST_F(SceneFile, OverridesReplaceFileValues) {
+  auto scene = load_scene(write(minimal()), {"geometry.cells_z=40", "psd.nodes=1"});
+  EXPECT_EQ(scene.geometry.cells_z, 40);
+  EXPECT_EQ(scene.psd.nodes, 1);
+}
+
+TEST_F(SceneFile, TooManyNodesForTheClassesIsRejected) {
+  std::string message = error_of(minimal(), {"psd.nodes=3"});
+  EXPECT_NE(message.find("psd.nodes"), std::string::npos) << message;
+  EXPECT_NE(message.find("only 2 classes"), std::string::npos) << message;
+}
+
+TEST_F(SceneFile, ChoiceListsValidValues) {
+  std::string message = error_of(minimal(), {"flow.type=\"laminar\""});
+  EXPECT_NE(message.find("prescribed, fully_developed, transient"), std::string::npos) << message;
+}
+
+TEST_F(SceneFile, MalformedClassTableNamesTheLine) {
+  std::ofstream(dir_ / "psd.csv") << "diameter_m,volume_fraction\n1e-3,0.5\n0.5e-3,0.5\n";
+  std::string message = error_of(minimal());
+  EXPECT_NE(message.find("psd.csv:3"), std::string::npos) << message;
+  EXPECT_NE(message.find("strictly increasing"), std::string::npos) << message;
+}
+
+TEST_F(SceneFile, SyntaxErrorNamesTheLine) {
+  std::string message = error_of("[scene]\nname = \n");
+  EXPECT_NE(message.find("scene.toml:2"), std::string::npos) << message;
+}
+
+}  // namespace
