@@ -1,1 +1,14 @@
-# integrators: filled in by its issue.
+# ODE integrators behind a solver-neutral interface (SUNDIALS ARKODE stays private).
+add_library(polyseg_integrators
+  src/arkode_base.cpp
+  src/butcher_tables.cpp
+  src/erk_integrator.cpp
+  src/ark_integrator.cpp
+  src/registry.cpp)
+add_library(PolySeg::integrators ALIAS polyseg_integrators)
+target_compile_features(polyseg_integrators PUBLIC cxx_std_20)
+target_compile_options(polyseg_integrators PRIVATE ${POLYSEG_WARNINGS})
+target_include_directories(polyseg_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(polyseg_integrators PRIVATE SUNDIALS::arkode_shared
+                      SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixband_shared
+                      SUNDIALS::sunlinsolband_shared)

@@ -1,0 +1,109 @@
+#pragma once
+// Time integration of y' = f_E(t, y) + f_I(t, y) behind a solver-neutral interface.
+//
+// Contract:
+//  - An OdeSystem names its size, a non-stiff part f_E (`explicit_part`) and a stiff part f_I
+//    (`implicit_part`); either may be empty (treated as zero). Each Rhs OVERWRITES ydot (it
+//    arrives with unspecified content). A Rhs may throw: the integrator stops and rethrows
+//    the message inside an IntegrationError.
+//  - The Jacobian of the implicitly treated terms is approximated by difference quotients in
+//    band form: `lower_bandwidth`/`upper_bandwidth` bound d f_I/dy. Methods that treat ALL
+//    terms implicitly ("implicit", "implicit-euler") use `full_lower_bandwidth` /
+//    `full_upper_bandwidth` for d(f_E + f_I)/dy (-1: same as the f_I band). A band narrower
+//    than the true coupling gives an approximate Newton matrix: still the right answer when
+//    the iteration converges, just more iterations.
+//  - Methods are selected by name (integrator_names()); unknown names and inconsistent
+//    settings throw std::invalid_argument naming the setting, the value and what is allowed.
+//  - advance() integrates to t_out exactly (the last step is shortened to land on it) and
+//    writes the state at t_out. Failure (step-size underflow, too many steps, a Rhs producing
+//    NaN/Inf, a Rhs throwing, Newton divergence) throws IntegrationError carrying the time
+//    reached and the solver's flag name; the integrator's own diagnostics are never printed.
+//  - Statistics are cumulative since construction (reset() does not clear them).
+//
+// The implementation uses SUNDIALS ARKODE (ERKStep, ARKStep; band direct linear solver);
+// no SUNDIALS type appears in this header.
+#include <functional>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace polyseg::integrators {
+
+using Rhs = std::function<void(double t, std::span<const double> y, std::span<double> ydot)>;
+
+struct OdeSystem {
+  std::size_t size = 0;
+  Rhs explicit_part;        ///< non-stiff terms f_E (may be empty)
+  Rhs implicit_part;        ///< stiff terms f_I (may be empty)
+  int lower_bandwidth = 0;  ///< band of d f_I / dy
+  int upper_bandwidth = 0;
+  int full_lower_bandwidth = -1;  ///< band of d (f_E + f_I) / dy; -1 = lower_bandwidth
+  int full_upper_bandwidth = -1;  ///< -1 = upper_bandwidth
+};
+
+struct IntegratorSettings {
+  /// One of integrator_names(): "explicit", "imex", "implicit" (adaptive), "explicit-euler",
+  /// "ssp-rk3", "imex-euler", "implicit-euler", "fixed-imex" (fixed step).
+  std::string method = "imex";
+  double relative_tolerance = 1e-6;   ///< adaptive methods only
+  double absolute_tolerance = 1e-10;  ///< adaptive methods only
+  double fixed_step = 0.0;            ///< > 0: fixed step size (required by the fixed-step methods)
+  double max_step = 0.0;              ///< 0 = unlimited (adaptive methods)
+  long max_steps = 1000000;           ///< per advance() call
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long explicit_rhs_evals = 0;  ///< calls of explicit_part
+  long implicit_rhs_evals = 0;  ///< calls of implicit_part (including Jacobian quotients)
+  long jacobian_evals = 0;
+  long nonlinear_iterations = 0;
+  long linear_setups = 0;
+  long error_test_failures = 0;
+  long convergence_failures = 0;
+  double last_step = 0.0;
+};
+
+/// Thrown when an integration cannot reach the requested time.
+class IntegrationError : public std::runtime_error {
+ public:
+  IntegrationError(const std::string& message, double time_reached, std::string flag)
+      : std::runtime_error(message), time_(time_reached), flag_(std::move(flag)) {}
+  double time_reached() const { return time_; }
+  const std::string& flag() const { return flag_; }
+
+ private:
+  double time_;
+  std::string flag_;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// (Re)initialise at t0 with state y0 (size must match); forgets the step history.
+  virtual void reset(double t0, std::span<const double> y0) = 0;
+  /// Integrate from time() to t_out >= time(); y (size of the system) receives the state.
+  virtual void advance(double t_out, std::span<double> y) = 0;
+  virtual IntegratorStats stats() const = 0;
+  virtual double time() const = 0;
+  virtual std::string name() const = 0;
+};
+
+/// Metadata of a registered method.
+struct IntegratorInfo {
+  std::string name;
+  std::string description;
+  bool fixed_step = false;      ///< requires IntegratorSettings::fixed_step > 0
+  bool implicit_terms = false;  ///< treats implicit_part implicitly (suits stiff terms)
+  int order = 0;                ///< classical order of the method
+};
+
+/// Throws std::invalid_argument for an unknown method (listing the valid names) or invalid
+/// settings / system (naming the field and the allowed range).
+std::unique_ptr<Integrator> make_integrator(const IntegratorSettings& settings, OdeSystem system);
+std::vector<std::string> integrator_names();
+std::vector<IntegratorInfo> integrator_catalog();
+
+}  // namespace polyseg::integrators

@@ -1,0 +1,158 @@
+// ARKStep-based integrators: additive (IMEX) or diagonally implicit Runge-Kutta methods with
+// a band direct linear solver and ARKODE's difference-quotient band Jacobian.
+#include <arkode/arkode_arkstep.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "arkode_base.hpp"
+#include "kinds.hpp"
+
+namespace polyseg::integrators::detail {
+
+namespace {
+
+class ArkIntegrator final : public ArkodeBase {
+ public:
+  ArkIntegrator(std::string name, const IntegratorSettings& settings, OdeSystem system,
+                Treatment treatment, ArkTables tables)
+      : ArkodeBase(std::move(name), settings, std::move(system)),
+        treatment_(treatment),
+        tables_(tables) {}
+  ~ArkIntegrator() override {
+    if (memory_ != nullptr) free_stepper(memory_);
+  }
+
+ private:
+  bool has_explicit() const {
+    return treatment_ == Treatment::imex && static_cast<bool>(system_.explicit_part);
+  }
+  bool has_implicit() const {
+    return treatment_ == Treatment::implicit || static_cast<bool>(system_.implicit_part);
+  }
+
+  void* create_stepper(double t0) override {
+    ARKRhsFn fe = has_explicit() ? &ArkodeBase::rhs_explicit : nullptr;
+    ARKRhsFn fi = nullptr;
+    if (has_implicit())
+      fi = treatment_ == Treatment::implicit ? &ArkodeBase::rhs_both : &ArkodeBase::rhs_implicit;
+    void* memory = ARKStepCreate(fe, fi, t0, y_, context_);
+    if (memory == nullptr) throw std::runtime_error("integrator '" + name() + "': ARKStepCreate");
+    memory_ = memory;
+    check_flag(ARKStepSetErrHandlerFn(memory, &ArkodeBase::error_handler, this),
+               "ARKStepSetErrHandlerFn");
+    check_flag(ARKStepSetUserData(memory, this), "ARKStepSetUserData");
+    // SUNDIALS 6.4's Hermite interpolant needs f(y_n+1), which it takes from the last stage
+    // of any table with c_s = 1 even when that stage is not y_n+1 (all ARK pairs); the
+    // Lagrange interpolant needs no right-hand side.
+    check_flag(ARKStepSetInterpolantType(memory, ARK_INTERP_LAGRANGE), "ARKStepSetInterpolantType");
+    check_flag(ARKStepSetMaxNumSteps(memory, settings_.max_steps), "ARKStepSetMaxNumSteps");
+    // Tolerances also drive the Newton convergence test of fixed-step implicit methods.
+    check_flag(
+        ARKStepSStolerances(memory, settings_.relative_tolerance, settings_.absolute_tolerance),
+        "ARKStepSStolerances");
+    if (fi != nullptr) attach_linear_solver(memory);
+    set_tables(memory, fe != nullptr, fi != nullptr);
+    if (adaptive()) {
+      if (settings_.max_step > 0.0)
+        check_flag(ARKStepSetMaxStep(memory, settings_.max_step), "ARKStepSetMaxStep");
+    } else {
+      check_flag(ARKStepSetFixedStep(memory, settings_.fixed_step), "ARKStepSetFixedStep");
+    }
+    return memory;
+  }
+
+  void attach_linear_solver(void* memory) {
+    const auto n = static_cast<sunindextype>(system_.size);
+    int lower = system_.lower_bandwidth;
+    int upper = system_.upper_bandwidth;
+    if (treatment_ == Treatment::implicit) {
+      if (system_.full_lower_bandwidth >= 0) lower = system_.full_lower_bandwidth;
+      if (system_.full_upper_bandwidth >= 0) upper = system_.full_upper_bandwidth;
+    }
+    const auto ml = std::min<sunindextype>(lower, n - 1);
+    const auto mu = std::min<sunindextype>(upper, n - 1);
+    matrix_ = SUNBandMatrix(n, mu, ml, context_);
+    if (matrix_ == nullptr) throw std::runtime_error("integrator '" + name() + "': SUNBandMatrix");
+    solver_ = SUNLinSol_Band(y_, matrix_, context_);
+    if (solver_ == nullptr) throw std::runtime_error("integrator '" + name() + "': SUNLinSol_Band");
+    check_flag(ARKStepSetLinearSolver(memory, solver_, matrix_), "ARKStepSetLinearSolver");
+    // Rebuild the Newton matrix I - gamma J (from the saved Jacobian, no new difference
+    // quotients) whenever gamma changes. With ARKODE's default (only when gamma changes by
+    // > 20%) a step shortened to land on an output time converged in one iteration against
+    // a stale matrix and missed the tolerance by 10^3 on a linear test problem.
+    check_flag(ARKStepSetDeltaGammaMax(memory, 1e-8), "ARKStepSetDeltaGammaMax");
+  }
+
+  void set_tables(void* memory, bool explicit_terms, bool implicit_terms) {
+    if (tables_.order > 0) {
+      check_flag(ARKStepSetOrder(memory, tables_.order), "ARKStepSetOrder");
+      return;
+    }
+    if (tables_.explicit_table == nullptr && tables_.implicit_table == nullptr) return;
+    ARKodeButcherTable be =
+        explicit_terms && tables_.explicit_table != nullptr ? tables_.explicit_table() : nullptr;
+    ARKodeButcherTable bi =
+        implicit_terms && tables_.implicit_table != nullptr ? tables_.implicit_table() : nullptr;
+    const int flag = ARKStepSetTables(memory, tables_.custom_order, 0, bi, be);
+    if (be != nullptr) ARKodeButcherTable_Free(be);
+    if (bi != nullptr) ARKodeButcherTable_Free(bi);
+    check_flag(flag, "ARKStepSetTables");
+  }
+
+  void free_stepper(void*& memory) override {
+    ARKStepFree(&memory);
+    memory = nullptr;
+    if (solver_ != nullptr) SUNLinSolFree(solver_);
+    if (matrix_ != nullptr) SUNMatDestroy(matrix_);
+    solver_ = nullptr;
+    matrix_ = nullptr;
+  }
+
+  int step(double t_out, bool stop_at_t_out, double* t_reached) override {
+    if (stop_at_t_out) check_flag(ARKStepSetStopTime(memory_, t_out), "ARKStepSetStopTime");
+    return ARKStepEvolve(memory_, t_out, y_, t_reached, ARK_ONE_STEP);
+  }
+
+  void set_fixed_step(double step) override {
+    check_flag(ARKStepSetFixedStep(memory_, step), "ARKStepSetFixedStep");
+  }
+
+  IntegratorStats stepper_stats() const override {
+    IntegratorStats s;
+    ARKStepGetNumSteps(memory_, &s.steps);
+    ARKStepGetNumErrTestFails(memory_, &s.error_test_failures);
+    ARKStepGetLastStep(memory_, &s.last_step);
+    if (solver_ != nullptr) {
+      ARKStepGetNumJacEvals(memory_, &s.jacobian_evals);
+      ARKStepGetNumNonlinSolvIters(memory_, &s.nonlinear_iterations);
+      ARKStepGetNumLinSolvSetups(memory_, &s.linear_setups);
+      ARKStepGetNumNonlinSolvConvFails(memory_, &s.convergence_failures);
+    }
+    return s;
+  }
+
+  std::string flag_name(int flag) const override {
+    char* text = ARKStepGetReturnFlagName(flag);
+    std::string result = text != nullptr ? text : "unknown flag";
+    std::free(text);
+    return result;
+  }
+
+  Treatment treatment_;
+  ArkTables tables_;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver solver_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_ark(std::string name, const IntegratorSettings& settings,
+                                     OdeSystem system, Treatment treatment, ArkTables tables) {
+  return std::make_unique<ArkIntegrator>(std::move(name), settings, std::move(system), treatment,
+                                         tables);
+}
+
+}  // namespace polyseg::integrators::detail

@@ -1,0 +1,311 @@
+#include "arkode_base.hpp"
+
+#include <nvector/nvector_serial.h>
+
+#include <arkode/arkode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace polyseg::integrators::detail {
+
+namespace {
+
+std::span<const double> view(N_Vector v) {
+  return {N_VGetArrayPointer(v), static_cast<std::size_t>(N_VGetLength(v))};
+}
+
+std::span<double> view_mutable(N_Vector v) {
+  return {N_VGetArrayPointer(v), static_cast<std::size_t>(N_VGetLength(v))};
+}
+
+IntegratorStats& operator+=(IntegratorStats& a, const IntegratorStats& b) {
+  a.steps += b.steps;
+  a.explicit_rhs_evals += b.explicit_rhs_evals;
+  a.implicit_rhs_evals += b.implicit_rhs_evals;
+  a.jacobian_evals += b.jacobian_evals;
+  a.nonlinear_iterations += b.nonlinear_iterations;
+  a.linear_setups += b.linear_setups;
+  a.error_test_failures += b.error_test_failures;
+  a.convergence_failures += b.convergence_failures;
+  a.last_step = b.last_step;
+  return a;
+}
+
+}  // namespace
+
+void validate_common(const IntegratorSettings& settings, const OdeSystem& system,
+                     bool fixed_step_method) {
+  const std::string method = "integrator '" + settings.method + "': ";
+  if (system.size == 0) throw std::invalid_argument(method + "OdeSystem.size is 0; must be >= 1");
+  if (!system.explicit_part && !system.implicit_part)
+    throw std::invalid_argument(method +
+                                "OdeSystem has neither explicit_part nor implicit_part; "
+                                "at least one right-hand side is required");
+  if (system.lower_bandwidth < 0 || system.upper_bandwidth < 0)
+    throw std::invalid_argument(method + "OdeSystem lower/upper_bandwidth must be >= 0");
+  if (system.full_lower_bandwidth < -1 || system.full_upper_bandwidth < -1)
+    throw std::invalid_argument(method +
+                                "OdeSystem full_lower/full_upper_bandwidth must be >= -1 "
+                                "(-1 = same as lower/upper_bandwidth)");
+  if (!std::isfinite(settings.fixed_step) || settings.fixed_step < 0.0)
+    throw std::invalid_argument(method + "fixed_step = " + std::to_string(settings.fixed_step) +
+                                " is invalid; must be >= 0 (0 = adaptive)");
+  if (fixed_step_method && settings.fixed_step <= 0.0)
+    throw std::invalid_argument(method + "is a fixed-step method and needs fixed_step > 0 (got " +
+                                std::to_string(settings.fixed_step) + ")");
+  if (!fixed_step_method && settings.fixed_step > 0.0)
+    throw std::invalid_argument(method + "is adaptive; fixed_step must be 0 (got " +
+                                std::to_string(settings.fixed_step) +
+                                "); use a fixed-step method such as 'implicit-euler'");
+  // Tolerances are checked for fixed-step methods too: they drive the Newton test.
+  if (!(settings.relative_tolerance > 0.0) || !std::isfinite(settings.relative_tolerance))
+    throw std::invalid_argument(method + "relative_tolerance must be finite and > 0 (got " +
+                                std::to_string(settings.relative_tolerance) + ")");
+  if (!(settings.absolute_tolerance >= 0.0) || !std::isfinite(settings.absolute_tolerance))
+    throw std::invalid_argument(method + "absolute_tolerance must be finite and >= 0 (got " +
+                                std::to_string(settings.absolute_tolerance) + ")");
+  if (!(settings.max_step >= 0.0) || !std::isfinite(settings.max_step))
+    throw std::invalid_argument(method + "max_step must be finite and >= 0 (0 = unlimited)");
+  if (settings.max_steps < 1)
+    throw std::invalid_argument(method + "max_steps must be >= 1 (got " +
+                                std::to_string(settings.max_steps) + ")");
+}
+
+ArkodeBase::ArkodeBase(std::string name, const IntegratorSettings& settings, OdeSystem system)
+    : settings_(settings),
+      system_(std::move(system)),
+      name_(std::move(name)),
+      storage_(system_.size, 0.0),
+      scratch_(system_.size, 0.0) {
+  if (SUNContext_Create(nullptr, &context_) != 0)
+    throw std::runtime_error("integrator '" + name_ + "': SUNContext_Create failed");
+  y_ = N_VMake_Serial(static_cast<sunindextype>(storage_.size()), storage_.data(), context_);
+  if (y_ == nullptr) {
+    SUNContext_Free(&context_);
+    throw std::runtime_error("integrator '" + name_ + "': N_VMake_Serial failed");
+  }
+}
+
+ArkodeBase::~ArkodeBase() {
+  // Derived destructors free the stepper (it may own linear-solver objects).
+  if (y_ != nullptr) N_VDestroy(y_);
+  if (context_ != nullptr) SUNContext_Free(&context_);
+}
+
+void ArkodeBase::check_flag(int flag, const char* call) const {
+  if (flag < 0) {
+    throw std::logic_error("integrator '" + name_ + "': " + call + " failed with flag " +
+                           flag_name(flag) + (solver_message_.empty() ? "" : ": ") +
+                           solver_message_);
+  }
+}
+
+void ArkodeBase::rebuild(double t0) {
+  if (memory_ != nullptr) {
+    IntegratorStats old = stepper_stats();
+    old.explicit_rhs_evals = 0;
+    old.implicit_rhs_evals = 0;
+    retired_ += old;
+    free_stepper(memory_);
+  }
+  memory_ = create_stepper(t0);
+}
+
+void ArkodeBase::reset(double t0, std::span<const double> y0) {
+  if (y0.size() != storage_.size())
+    throw std::invalid_argument("integrator '" + name_ + "': reset with a state of size " +
+                                std::to_string(y0.size()) + "; the system has size " +
+                                std::to_string(storage_.size()));
+  if (!std::isfinite(t0))
+    throw std::invalid_argument("integrator '" + name_ + "': reset time is not finite");
+  for (std::size_t i = 0; i < y0.size(); ++i) {
+    if (!std::isfinite(y0[i]))
+      throw std::invalid_argument("integrator '" + name_ + "': initial state component " +
+                                  std::to_string(i) + " is not finite");
+  }
+  std::copy(y0.begin(), y0.end(), storage_.begin());
+  rebuild(t0);
+  time_ = t0;
+  initialised_ = true;
+}
+
+void ArkodeBase::advance(double t_out, std::span<double> y) {
+  if (!initialised_)
+    throw std::logic_error("integrator '" + name_ + "': advance() called before reset()");
+  if (y.size() != storage_.size())
+    throw std::invalid_argument("integrator '" + name_ + "': advance with a state of size " +
+                                std::to_string(y.size()) + "; the system has size " +
+                                std::to_string(storage_.size()));
+  if (!(t_out >= time_) || !std::isfinite(t_out)) {
+    std::ostringstream message;
+    message.precision(17);
+    message << "integrator '" << name_ << "': t_out = " << t_out
+            << " must be finite and >= the current time " << time_;
+    throw std::invalid_argument(message.str());
+  }
+  if (t_out > time_) {
+    rhs_exception_ = nullptr;
+    rhs_failure_.clear();
+    solver_message_.clear();
+    double reached = time_;
+    std::string flag_text;
+    const int flag = march(t_out, &reached, &flag_text);
+    time_ = flag < 0 ? reached : t_out;
+    if (flag < 0) {
+      std::ostringstream message;
+      message.precision(10);
+      message << "integrator '" << name_ << "' failed at t = " << reached
+              << " (requested t_out = " << t_out << "): " << flag_text;
+      if (!solver_message_.empty()) message << ": " << solver_message_;
+      if (!rhs_failure_.empty()) message << "; " << rhs_failure_;
+      if (rhs_exception_) {
+        try {
+          std::rethrow_exception(rhs_exception_);
+        } catch (const std::exception& error) {
+          message << "; the right-hand side threw: " << error.what();
+        } catch (...) {
+          message << "; the right-hand side threw a non-standard exception";
+        }
+      }
+      throw IntegrationError(message.str(), reached, flag_text);
+    }
+  }
+  std::copy(storage_.begin(), storage_.end(), y.begin());
+}
+
+int ArkodeBase::march(double t_out, double* reached, std::string* flag_text) {
+  // SUNDIALS 6.4 returns wrong states when ARK_NORMAL mode reaches an output time (its
+  // stop-time/interpolation path: a step shortened at the end of a previous step uses stale
+  // data, and the Hermite interpolant of the custom tables is wrong). So the output times are
+  // reached without interpolation: adaptive methods take single steps with the stop time set
+  // before each step; fixed-step methods take N equal steps of (t_out - t)/N <= fixed_step.
+  double t = time_;
+  if (adaptive()) {
+    for (long taken = 0;; ++taken) {
+      if (taken >= settings_.max_steps) {
+        *reached = t;
+        *flag_text = "ARK_TOO_MUCH_WORK";
+        solver_message_ = "max_steps = " + std::to_string(settings_.max_steps) +
+                          " steps taken before reaching t_out";
+        return ARK_TOO_MUCH_WORK;
+      }
+      const int flag = step(t_out, true, &t);
+      if (flag < 0) {
+        *reached = t;
+        *flag_text = flag_name(flag);
+        return flag;
+      }
+      if (flag == ARK_TSTOP_RETURN || t >= t_out) break;
+    }
+  } else {
+    const double interval = t_out - time_;
+    const double steps = std::max(1.0, std::ceil(interval / settings_.fixed_step * (1.0 - 1e-12)));
+    if (steps > static_cast<double>(settings_.max_steps)) {
+      *reached = t;
+      *flag_text = "ARK_TOO_MUCH_WORK";
+      solver_message_ = "t_out needs " + std::to_string(static_cast<long>(steps)) +
+                        " fixed steps; max_steps = " + std::to_string(settings_.max_steps);
+      return ARK_TOO_MUCH_WORK;
+    }
+    set_fixed_step(interval / steps);
+    for (long k = 0; k < static_cast<long>(steps); ++k) {
+      const int flag = step(t_out, false, &t);
+      if (flag < 0) {
+        *reached = t;
+        *flag_text = flag_name(flag);
+        return flag;
+      }
+    }
+  }
+  *reached = t_out;
+  return 0;
+}
+
+IntegratorStats ArkodeBase::stats() const {
+  IntegratorStats total = retired_;
+  if (memory_ != nullptr) {
+    IntegratorStats current = stepper_stats();
+    current.explicit_rhs_evals = 0;
+    current.implicit_rhs_evals = 0;
+    total += current;
+  }
+  total.explicit_rhs_evals = explicit_calls_;
+  total.implicit_rhs_evals = implicit_calls_;
+  return total;
+}
+
+int ArkodeBase::evaluate(Terms terms, double t, N_Vector y, N_Vector ydot) {
+  const auto state = view(y);
+  const auto rate = view_mutable(ydot);
+  try {
+    switch (terms) {
+      case Terms::explicit_only:
+        ++explicit_calls_;
+        system_.explicit_part(t, state, rate);
+        break;
+      case Terms::implicit_only:
+        ++implicit_calls_;
+        system_.implicit_part(t, state, rate);
+        break;
+      case Terms::both:
+        if (system_.explicit_part && system_.implicit_part) {
+          ++explicit_calls_;
+          ++implicit_calls_;
+          system_.explicit_part(t, state, rate);
+          const std::span<double> second(scratch_.data(), scratch_.size());
+          system_.implicit_part(t, state, second);
+          for (std::size_t i = 0; i < rate.size(); ++i) rate[i] += second[i];
+        } else if (system_.explicit_part) {
+          ++explicit_calls_;
+          system_.explicit_part(t, state, rate);
+        } else {
+          ++implicit_calls_;
+          system_.implicit_part(t, state, rate);
+        }
+        break;
+    }
+  } catch (...) {
+    rhs_exception_ = std::current_exception();
+    return -1;
+  }
+  for (std::size_t i = 0; i < rate.size(); ++i) {
+    if (!std::isfinite(rate[i])) {
+      std::ostringstream message;
+      message.precision(10);
+      message << (terms == Terms::explicit_only   ? "explicit part"
+                  : terms == Terms::implicit_only ? "implicit part"
+                                                  : "right-hand side")
+              << " returned a non-finite value in component " << i << " at t = " << t;
+      rhs_failure_ = message.str();
+      return 1;
+    }
+  }
+  return 0;
+}
+
+int ArkodeBase::rhs_explicit(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  return static_cast<ArkodeBase*>(user_data)->evaluate(Terms::explicit_only, t, y, ydot);
+}
+
+int ArkodeBase::rhs_implicit(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  return static_cast<ArkodeBase*>(user_data)->evaluate(Terms::implicit_only, t, y, ydot);
+}
+
+int ArkodeBase::rhs_both(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  return static_cast<ArkodeBase*>(user_data)->evaluate(Terms::both, t, y, ydot);
+}
+
+void ArkodeBase::error_handler(int error_code, const char* /*module*/, const char* function,
+                               char* message, void* user_data) {
+  // Warnings (positive codes) are dropped: the failure message reports errors, and
+  // warnings such as "t + h = t" precede an error that is reported.
+  if (error_code >= 0) return;
+  auto* self = static_cast<ArkodeBase*>(user_data);
+  self->solver_message_ =
+      std::string(function != nullptr ? function : "") + ": " + (message != nullptr ? message : "");
+}
+
+}  // namespace polyseg::integrators::detail

@@ -1,0 +1,49 @@
+#include "butcher_tables.hpp"
+
+namespace polyseg::integrators::detail {
+
+ARKodeButcherTable forward_euler_table() {
+  const double c[] = {0.0};
+  const double a[] = {0.0};
+  const double b[] = {1.0};
+  return ARKodeButcherTable_Create(1, 1, 0, const_cast<double*>(c), const_cast<double*>(a),
+                                   const_cast<double*>(b), nullptr);
+}
+
+ARKodeButcherTable ssp_rk3_table() {
+  const double c[] = {0.0, 1.0, 0.5};
+  const double a[] = {0.0,  0.0,  0.0,  //
+                      1.0,  0.0,  0.0,  //
+                      0.25, 0.25, 0.0};
+  const double b[] = {1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0};
+  return ARKodeButcherTable_Create(3, 3, 0, const_cast<double*>(c), const_cast<double*>(a),
+                                   const_cast<double*>(b), nullptr);
+}
+
+ARKodeButcherTable backward_euler_table() {
+  const double c[] = {1.0};
+  const double a[] = {1.0};
+  const double b[] = {1.0};
+  return ARKodeButcherTable_Create(1, 1, 0, const_cast<double*>(c), const_cast<double*>(a),
+                                   const_cast<double*>(b), nullptr);
+}
+
+ARKodeButcherTable imex_euler_explicit_table() {
+  const double c[] = {0.0, 1.0};
+  const double a[] = {0.0, 0.0,  //
+                      1.0, 0.0};
+  const double b[] = {1.0, 0.0};
+  return ARKodeButcherTable_Create(2, 1, 0, const_cast<double*>(c), const_cast<double*>(a),
+                                   const_cast<double*>(b), nullptr);
+}
+
+ARKodeButcherTable imex_euler_implicit_table() {
+  const double c[] = {0.0, 1.0};
+  const double a[] = {0.0, 0.0,  //
+                      0.0, 1.0};
+  const double b[] = {0.0, 1.0};
+  return ARKodeButcherTable_Create(2, 1, 0, const_cast<double*>(c), const_cast<double*>(a),
+                                   const_cast<double*>(b), nullptr);
+}
+
+}  // namespace polyseg::integrators::detail

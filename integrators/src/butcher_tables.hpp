@@ -1,0 +1,25 @@
+#pragma once
+// Butcher tables of the fixed-step methods that ARKODE does not ship (private).
+//
+// Each function returns a newly created table (caller frees with ARKodeButcherTable_Free;
+// ARKODE copies tables it is given). Embedding order p = 0: fixed step only.
+#include <cstdio>  // arkode_butcher.h uses FILE without including it
+
+#include <arkode/arkode_butcher.h>
+
+namespace polyseg::integrators::detail {
+
+/// Forward Euler: 1 stage, order 1.
+ARKodeButcherTable forward_euler_table();
+/// Shu-Osher SSP-RK3: 3 stages, order 3, SSP coefficient 1 (keeps the forward-Euler
+/// positivity/boundedness of a spatial operator at the same step).
+ARKodeButcherTable ssp_rk3_table();
+/// Backward Euler as a 1-stage DIRK (A = b = c = 1), order 1.
+ARKodeButcherTable backward_euler_table();
+/// IMEX Euler, ARS(1,1,1) (Ascher, Ruuth & Spiteri 1997): explicit part of the pair,
+/// 2 stages: y1 = y0 + h f_E(y0) + h f_I(y1).
+ARKodeButcherTable imex_euler_explicit_table();
+/// Implicit part of ARS(1,1,1).
+ARKodeButcherTable imex_euler_implicit_table();
+
+}  // namespace polyseg::integrators::detail

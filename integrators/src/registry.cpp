@@ -1,0 +1,101 @@
+// The explicit factory of integrators: one registration line per method.
+#include <algorithm>
+#include <functional>
+
+#include "arkode_base.hpp"
+#include "butcher_tables.hpp"
+#include "kinds.hpp"
+
+namespace polyseg::integrators {
+
+namespace {
+
+using detail::ArkTables;
+using detail::Treatment;
+using Maker = std::function<std::unique_ptr<Integrator>(const IntegratorSettings&, OdeSystem)>;
+
+struct Entry {
+  IntegratorInfo info;
+  Maker make;
+};
+
+const std::vector<Entry>& registry() {
+  static const std::vector<Entry> entries = {
+      {{"explicit", "ERKStep, adaptive embedded ERK 4(3) (ARKODE default); all terms explicit",
+        false, false, 4},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_erk("explicit", s, std::move(o), nullptr);
+       }},
+      {{"imex",
+        "ARKStep, adaptive ARK 4(3) (ARKODE default); explicit_part explicit, implicit_part "
+        "implicit",
+        false, true, 4},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_ark("imex", s, std::move(o), Treatment::imex, {});
+       }},
+      {{"implicit", "ARKStep, adaptive DIRK 4(3) (ARKODE default); all terms implicit", false, true,
+        4},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_ark("implicit", s, std::move(o), Treatment::implicit, {});
+       }},
+      {{"explicit-euler", "ERKStep, fixed-step forward Euler; all terms explicit", true, false, 1},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_erk("explicit-euler", s, std::move(o), &detail::forward_euler_table);
+       }},
+      {{"ssp-rk3",
+        "ERKStep, fixed-step Shu-Osher SSP-RK3 (keeps forward-Euler positivity at the same step)",
+        true, false, 3},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_erk("ssp-rk3", s, std::move(o), &detail::ssp_rk3_table);
+       }},
+      {{"imex-euler", "ARKStep, fixed-step IMEX Euler ARS(1,1,1)", true, true, 1},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_ark("imex-euler", s, std::move(o), Treatment::imex,
+                                 ArkTables{0, &detail::imex_euler_explicit_table,
+                                           &detail::imex_euler_implicit_table, 1});
+       }},
+      {{"implicit-euler", "ARKStep, fixed-step backward Euler (1-stage DIRK); all terms implicit",
+        true, true, 1},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_ark("implicit-euler", s, std::move(o), Treatment::implicit,
+                                 ArkTables{0, nullptr, &detail::backward_euler_table, 1});
+       }},
+      {{"fixed-imex", "ARKStep, fixed-step ARK3(2)4L[2]SA (ARKODE's 3rd-order IMEX pair)", true,
+        true, 3},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_ark("fixed-imex", s, std::move(o), Treatment::imex,
+                                 ArkTables{3, nullptr, nullptr, 0});
+       }},
+  };
+  return entries;
+}
+
+}  // namespace
+
+std::vector<std::string> integrator_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : registry()) names.push_back(entry.info.name);
+  return names;
+}
+
+std::vector<IntegratorInfo> integrator_catalog() {
+  std::vector<IntegratorInfo> catalog;
+  for (const auto& entry : registry()) catalog.push_back(entry.info);
+  return catalog;
+}
+
+std::unique_ptr<Integrator> make_integrator(const IntegratorSettings& settings, OdeSystem system) {
+  const auto& entries = registry();
+  const auto found = std::find_if(entries.begin(), entries.end(),
+                                  [&](const Entry& e) { return e.info.name == settings.method; });
+  if (found == entries.end()) {
+    std::string valid;
+    for (const auto& entry : entries) valid += (valid.empty() ? "" : ", ") + entry.info.name;
+    throw std::invalid_argument("unknown integrator method '" + settings.method +
+                                "'; valid methods: " + valid);
+  }
+  detail::validate_common(settings, system, found->info.fixed_step);
+  return found->make(settings, std::move(system));
+}
+
+}  // namespace polyseg::integrators

@@ -1,0 +1,183 @@
+// Every registered integrator passes the same checks: a split linear decay with the method's
+// order (fixed step) or tolerance proportionality (adaptive), a stiff diffusion system against
+// its exact eigen-solution, and an IMEX-split forced diffusion problem.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "test_problems.hpp"
+
+namespace polyseg::integrators {
+namespace {
+
+using testing::DiffusionProblem;
+
+IntegratorInfo info_of(const std::string& name) {
+  for (const auto& info : integrator_catalog())
+    if (info.name == name) return info;
+  throw std::runtime_error("no such integrator " + name);
+}
+
+double decay_error(const std::string& method, double step, double tolerance) {
+  IntegratorSettings settings;
+  settings.method = method;
+  settings.fixed_step = info_of(method).fixed_step ? step : 0.0;
+  settings.relative_tolerance = tolerance;
+  settings.absolute_tolerance = tolerance * 1e-3;
+  auto integrator = make_integrator(settings, testing::split_decay(0.7, 0.8));
+  std::vector<double> y = {2.0};
+  integrator->reset(0.0, y);
+  integrator->advance(1.0, y);
+  EXPECT_DOUBLE_EQ(integrator->time(), 1.0);
+  return std::abs(y[0] - 2.0 * std::exp(-1.5));
+}
+
+class EveryIntegrator : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryIntegrator, LinearDecayShowsTheMethodsOrderOrFollowsTheTolerance) {
+  const IntegratorInfo info = info_of(GetParam());
+  if (info.fixed_step) {
+    // Observed order from step halving: log2(e(h) / e(h/2)).
+    const double coarse = decay_error(info.name, 0.01, 1e-12);
+    const double fine = decay_error(info.name, 0.005, 1e-12);
+    const double order = std::log2(coarse / fine);
+    EXPECT_NEAR(order, info.order, 0.15) << info.name << " errors " << coarse << ", " << fine;
+  } else {
+    const double loose = decay_error(info.name, 0.0, 1e-5);
+    const double tight = decay_error(info.name, 0.0, 1e-9);
+    EXPECT_LT(loose, 1e-3);
+    EXPECT_LT(tight, 1e-7);
+    EXPECT_LT(tight, loose * 1e-2) << "error does not follow the tolerance";
+  }
+}
+
+TEST_P(EveryIntegrator, StiffDiffusionMatchesTheExactEigenSolution) {
+  const IntegratorInfo info = info_of(GetParam());
+  DiffusionProblem problem;
+  problem.points = 40;
+  problem.mode = 1;
+  // Stiff for implicit methods (largest eigenvalue ~ -4 kappa = -4e4, solved mode ~ -58);
+  // explicit methods get a non-stiff copy so the same check runs.
+  problem.kappa = info.implicit_terms ? 1e4 : 10.0;
+  const double t_end = info.implicit_terms ? 0.02 : 2.0;
+  OdeSystem system;
+  system.size = problem.points;
+  system.implicit_part = problem.laplacian();
+  system.lower_bandwidth = 1;
+  system.upper_bandwidth = 1;
+  IntegratorSettings settings;
+  settings.method = info.name;
+  settings.relative_tolerance = 1e-8;
+  settings.absolute_tolerance = 1e-12;
+  const double lambda = problem.eigenvalue();
+  if (info.fixed_step) {
+    // Explicit: below the stability bound h < 2 / (4 kappa); implicit: 10x beyond it.
+    settings.fixed_step = info.implicit_terms ? 5e-4 : 0.01;
+  }
+  auto integrator = make_integrator(settings, system);
+  std::vector<double> y = problem.eigenvector();
+  integrator->reset(0.0, y);
+  integrator->advance(t_end, y);
+  const std::vector<double> v = problem.eigenvector();
+  const double amplitude = std::exp(lambda * t_end);
+  double error = 0.0;
+  for (int j = 0; j < problem.points; ++j)
+    error = std::max(error, std::abs(y[j] - amplitude * v[j]));
+  const double h_lambda = std::abs(lambda * settings.fixed_step);
+  // Fixed-step tolerance: a few times the local-error constant (h lambda)^(p+1) per step.
+  const double allowed =
+      info.fixed_step ? 2.0 * std::pow(h_lambda, info.order) * amplitude * std::abs(lambda) * t_end
+                      : 1e-5 * amplitude;
+  EXPECT_LT(error, std::max(allowed, 1e-12)) << info.name << " amplitude " << amplitude;
+  if (info.implicit_terms) {
+    EXPECT_GT(integrator->stats().jacobian_evals, 0);
+  }
+}
+
+TEST_P(EveryIntegrator, ImexSplitForcedDiffusionMatchesTheExactSolution) {
+  const IntegratorInfo info = info_of(GetParam());
+  DiffusionProblem problem;
+  problem.points = 30;
+  problem.mode = 2;
+  problem.kappa = info.implicit_terms ? 2e3 : 20.0;
+  const std::vector<double> v = problem.eigenvector();
+  OdeSystem system;
+  system.size = problem.points;
+  system.implicit_part = problem.laplacian();
+  system.explicit_part = [v](double t, std::span<const double>, std::span<double> f) {
+    for (std::size_t j = 0; j < f.size(); ++j) f[j] = v[j] * std::cos(t);
+  };
+  system.lower_bandwidth = 1;
+  system.upper_bandwidth = 1;
+  IntegratorSettings settings;
+  settings.method = info.name;
+  settings.relative_tolerance = 1e-9;
+  settings.absolute_tolerance = 1e-12;
+  const double lambda = problem.eigenvalue();
+  if (info.fixed_step) settings.fixed_step = info.implicit_terms ? 1e-3 : 2e-4;
+  auto integrator = make_integrator(settings, system);
+  std::vector<double> y = v;
+  integrator->reset(0.0, y);
+  const double t_end = 1.0;
+  integrator->advance(t_end, y);
+  const double c = testing::forced_amplitude(lambda, 1.0, t_end);
+  double error = 0.0;
+  for (int j = 0; j < problem.points; ++j) error = std::max(error, std::abs(y[j] - c * v[j]));
+  // The amplitude is O(1 / |lambda|); first-order methods are held to 5e-3 of it (IMEX Euler
+  // lags the forcing by one step: relative error ~ h tan t), the others
+  // to 1e-5.
+  const double scale = std::abs(c);
+  const double allowed = (info.order == 1 ? 5e-3 : 1e-5) * scale;
+  EXPECT_LT(error, allowed) << info.name << " c = " << c;
+  const IntegratorStats stats = integrator->stats();
+  EXPECT_GT(stats.steps, 0);
+  EXPECT_GT(stats.explicit_rhs_evals, 0);
+  EXPECT_GT(stats.implicit_rhs_evals, 0);
+}
+
+TEST_P(EveryIntegrator, AdvanceInSeveralCallsLandsOnEachOutputTime) {
+  const IntegratorInfo info = info_of(GetParam());
+  IntegratorSettings settings;
+  settings.method = info.name;
+  settings.fixed_step = info.fixed_step ? 0.03 : 0.0;  // not a divisor of the output interval
+  auto integrator = make_integrator(settings, testing::split_decay(0.5, 0.5));
+  std::vector<double> y = {1.0};
+  integrator->reset(0.0, y);
+  for (int k = 1; k <= 5; ++k) {
+    integrator->advance(0.1 * k, y);
+    EXPECT_DOUBLE_EQ(integrator->time(), 0.1 * k);
+    EXPECT_NEAR(y[0], std::exp(-0.1 * k), info.fixed_step ? 0.02 : 1e-4);
+  }
+}
+
+TEST_P(EveryIntegrator, StatisticsAccumulateOverResets) {
+  const IntegratorInfo info = info_of(GetParam());
+  IntegratorSettings settings;
+  settings.method = info.name;
+  settings.fixed_step = info.fixed_step ? 0.1 : 0.0;
+  auto integrator = make_integrator(settings, testing::split_decay(1.0, 1.0));
+  std::vector<double> y = {1.0};
+  integrator->reset(0.0, y);
+  integrator->advance(1.0, y);
+  const IntegratorStats first = integrator->stats();
+  EXPECT_GT(first.steps, 0);
+  EXPECT_GT(first.last_step, 0.0);
+  y[0] = 1.0;
+  integrator->reset(0.0, y);
+  integrator->advance(1.0, y);
+  const IntegratorStats second = integrator->stats();
+  EXPECT_EQ(second.steps, 2 * first.steps);
+  EXPECT_EQ(second.explicit_rhs_evals + second.implicit_rhs_evals,
+            2 * (first.explicit_rhs_evals + first.implicit_rhs_evals));
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, EveryIntegrator, ::testing::ValuesIn(integrator_names()),
+                         [](const auto& param) {
+                           std::string name = param.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace polyseg::integrators
