@@ -29,9 +29,9 @@
 //
 // State layout: the velocity of cell j is y[j * stride + offset], so the caller may
 // interleave u with other unknowns. mean_diameter has one value per cell [m].
-// All evaluation methods allocate nothing and never throw: a non-finite velocity or a
-// non-positive/non-finite diameter is returned as a ColumnStatus, and nothing is written.
-// Span sizes are checked against nz and stride/offset (InputError: a programming error).
+// The evaluation methods allocate nothing. A non-finite velocity or a non-positive/non-finite
+// diameter is returned as a ColumnStatus (nothing is written); the only exception is an
+// InputError for spans too short for nz, stride and offset (a programming error).
 #include <cstddef>
 #include <span>
 #include <vector>

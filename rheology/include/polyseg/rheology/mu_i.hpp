@@ -20,7 +20,7 @@ struct MuIParameters {
   void validate() const;
 };
 
-/// mu(I) of Eq. 2.41 for I >= 0 (I = +infinity gives mu_2; negative I is treated as 0).
+/// mu(I) of Eq. 2.41 for I >= 0 (I = +infinity gives mu_2; a negative or NaN I gives mu_s).
 double friction(double inertial_number, const MuIParameters& parameters);
 
 /// d mu / d I = (mu_2 - mu_s) I0 / (I0 + I)^2, for I >= 0 (0 at I = +infinity).
