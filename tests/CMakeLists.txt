@@ -11,9 +11,14 @@ endfunction()
 
 add_subdirectory(pbe)
 if(NOT POLYSEG_PBE_ONLY)
-  foreach(subsystem integrators transport rheology dem cases cli)
+  foreach(subsystem integrators transport rheology output dem cases cli)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subsystem}/CMakeLists.txt)
       add_subdirectory(${subsystem})
     endif()
   endforeach()
+endif()
+
+if(NOT POLYSEG_PBE_ONLY)
+  # Debian's interpreter carries python3-matplotlib; a python3 earlier on PATH may not.
+  add_test(NAME plot_run_self_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/plot/plot_run.py --self-test)
 endif()
