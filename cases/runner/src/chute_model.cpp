@@ -72,12 +72,17 @@ ChuteModel::ChuteModel(const Scene& scene)
   rheology::lithostatic_pressure(column_, column_pressure);
   for (int c = 0; c < cells_; ++c) pressure_[c] = column_pressure[c % g.cells_z];
 
-  transport::Grid grid{g.cells_x, g.cells_z, g.length, g.depth};
+  transport::Grid grid(g.cells_x, g.cells_z, g.length, g.depth);
   transport::StateLayout layout{stride_, 0, static_cast<std::size_t>(nodes_)};
-  transport::PhysicalConstants constants{scene.material.gravity, g.inclination};
+  transport::PhysicalConstants constants;
+  constants.gravity = scene.material.gravity;
+  constants.inclination = g.inclination;
+  constants.intrinsic_density = scene.material.intrinsic_density;
+  constants.solid_fraction = scene.material.solid_fraction;
   auto with_location = [](const ClosureSpec& spec, auto make) {
+    transport::ClosureParameters parameters = closure_parameters(spec);
     try {
-      return make(spec.type, closure_parameters(spec));
+      return make(spec.type, parameters);
     } catch (const std::invalid_argument& error) {
       throw SceneError(spec.location + error.what());
     }

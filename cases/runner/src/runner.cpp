@@ -11,6 +11,7 @@
 #include "polyseg/cases/chute_model.hpp"
 #include "polyseg/cases/layers.hpp"
 #include "polyseg/cases/progress.hpp"
+#include "polyseg/cases/scene_reader.hpp"
 #include "polyseg/output/output.hpp"
 
 namespace polyseg::cases {
@@ -382,14 +383,14 @@ RunSummary run_scene(const RunOptions& options) {
     time = target;
     ++index;
     transport::ClipReport clipped = model.clip(y);
-    if (clipped.count > 0) {
-      summary.clipped_values += clipped.count;
+    if (clipped.weights_clipped + clipped.nodes_clipped > 0) {
+      summary.clipped_values += clipped.weights_clipped + clipped.nodes_clipped;
       integrator->reset(time, y);
     }
     record_extremes(model, y, summary);
     transport::SourceStats sources = model.source_stats();
-    summary.merged_source_cells += sources.merged_cells;
-    summary.singular_source_cells += sources.singular_cells;
+    summary.merged_source_cells += sources.cells_merged;
+    summary.singular_source_cells += sources.cells_singular;
     summary.steps = base_steps + integrator->stats().steps;
     outputs.write(time, index, y);
     if (checkpoint_every > 0 && (index % checkpoint_every == 0 || index == last_index)) {
