@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# Runs the PolySeg periodic-chute DEM case (cases/dem/chute.liggghts) with Debian's packaged
+# LIGGGHTS binary, one serial process under `nice -n 19`.
+#
+#   run_dem.sh [--smoke] [--theta DEG] [--flow-time S] [--settle-time S] [--dt S]
+#              [--dump-interval S] [--psd CSV] [--out DIR]
+#
+# --smoke: 1 cm x 0.5 cm x ~9 mm bed of 400 particles, 0.15 s of settling and 0.05 s of flow,
+#          for the test suite (well under a minute).
+# Default (full case): 2 cm x 1 cm periodic cell, 3000 bed particles (thesis §5.4.2), 0.3 s of
+#          settling, then the flow for --flow-time seconds.
+# The PSD comes from a CSV with columns diameter_m,volume_fraction (default: the chute scene's
+# cases/psd/table51_10class.csv). Dumps (LIGGGHTS text, one file per dump) and the log go to
+# --out (default /work/dem-runs/<smoke|full>-<theta>deg); a provenance.txt is written there.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "${here}/../.." && pwd)"
+
+smoke=0
+theta=30
+flow_time=""
+settle_time=""
+dt=2.0e-6
+dump_interval=""
+psd_csv="${repo}/cases/psd/table51_10class.csv"
+out=""
+
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --smoke) smoke=1; shift ;;
+    --theta) theta="$2"; shift 2 ;;
+    --flow-time) flow_time="$2"; shift 2 ;;
+    --settle-time) settle_time="$2"; shift 2 ;;
+    --dt) dt="$2"; shift 2 ;;
+    --dump-interval) dump_interval="$2"; shift 2 ;;
+    --psd) psd_csv="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    *) echo "run_dem.sh: unknown option '$1' (valid: --smoke --theta --flow-time --settle-time --dt --dump-interval --psd --out)" >&2; exit 2 ;;
+  esac
+done
+
+liggghts_bin="$(command -v liggghts || true)"
+if [[ -z "${liggghts_bin}" ]]; then
+  echo "run_dem.sh: the LIGGGHTS binary 'liggghts' is not on PATH; install Debian's package: apt-get install -y --no-install-recommends liggghts" >&2
+  exit 3
+fi
+if [[ ! -r "${psd_csv}" ]]; then
+  echo "run_dem.sh: PSD file '${psd_csv}' is not readable (expected columns diameter_m,volume_fraction)" >&2
+  exit 2
+fi
+
+if [[ ${smoke} -eq 1 ]]; then
+  lx=0.01; ly=0.005; nflow=400; ins_top=0.032; zmax=0.04
+  : "${settle_time:=0.15}"; : "${flow_time:=0.05}"; : "${dump_interval:=0.01}"
+  name="smoke"
+else
+  lx=0.02; ly=0.01; nflow=3000; ins_top=0.045; zmax=0.06
+  : "${settle_time:=0.3}"; : "${flow_time:=6.0}"; : "${dump_interval:=0.05}"
+  name="full"
+fi
+: "${out:=/work/dem-runs/${name}-${theta}deg}"
+mkdir -p "${out}"
+out="$(cd "${out}" && pwd)"
+
+# Steps from times (rounded to the nearest step).
+steps() { awk -v t="$1" -v dt="${dt}" 'BEGIN { printf "%d", t / dt + 0.5 }'; }
+settle_steps="$(steps "${settle_time}")"
+flow_steps="$(steps "${flow_time}")"
+dump_every="$(steps "${dump_interval}")"
+thermo_every="$(steps 0.005)"
+(( thermo_every > 0 )) || thermo_every=1
+
+# The 10-class PSD as LIGGGHTS particle templates (atom type 2) and one mass-based discrete
+# distribution; equal density, so mass fractions are the volume fractions of the CSV.
+psd_include="${out}/psd.liggghts"
+awk -F, '
+  BEGIN { split("10007 10009 10037 10039 10061 10067 10069 10079 10091 10093 10099 10103 10111 10133 10139 10141", seed, " ") }
+  /^[[:space:]]*#/ || NF < 2 || $1 !~ /^[0-9.eE+-]+$/ { next }
+  { n++; d[n] = $1 + 0; f[n] = $2 + 0; total += f[n] }
+  END {
+    if (n < 1 || n > 16 || total <= 0) { print "bad PSD: " n " classes" > "/dev/stderr"; exit 1 }
+    for (i = 1; i <= n; i++)
+      printf "fix pts_c%d all particletemplate/sphere %d atom_type 2 density constant 2000 radius constant %.9g\n", i, seed[i], d[i] / 2
+    line = sprintf("fix pdd_bed all particledistribution/discrete 15485917 %d", n)
+    acc = 0
+    for (i = 1; i <= n; i++) {
+      frac = (i < n) ? sprintf("%.10f", f[i] / total) + 0 : 1 - acc
+      acc += frac
+      line = line sprintf(" pts_c%d %.10f", i, frac)
+    }
+    print line
+  }' "${psd_csv}" > "${psd_include}"
+
+cp "${here}/setup.liggghts" "${here}/base.liggghts" "${here}/chute.liggghts" "${out}/"
+cp "${psd_csv}" "${out}/psd.csv"
+version="$( ("${liggghts_bin}" -h 2>/dev/null || true) | sed -n 1p)"
+package="$(dpkg-query -W -f='${Package} ${Version}' liggghts 2>/dev/null || echo unknown)"
+common_vars=(-var lx "${lx}" -var ly "${ly}" -var zmax "${zmax}" -var dt "${dt}" -var d_base 0.00125)
+base_command=(nice -n 19 "${liggghts_bin}" -in base.liggghts -log log.base.liggghts -echo none -nocite
+  "${common_vars[@]}" -var base_fraction 0.35)
+chute_command=(nice -n 19 "${liggghts_bin}" -in chute.liggghts -log log.liggghts -echo none -nocite
+  "${common_vars[@]}" -var nflow "${nflow}" -var theta "${theta}"
+  -var settle_steps "${settle_steps}" -var flow_steps "${flow_steps}"
+  -var dump_every "${dump_every}" -var thermo_every "${thermo_every}" -var out "${out}"
+  -var ins_top "${ins_top}")
+
+run_stage() {
+  local screen="$1"; shift
+  ( cd "${out}" && "$@" > "${screen}" 2>&1 ) || {
+    echo "run_dem.sh: LIGGGHTS failed ($*); last lines of ${out}/${screen}:" >&2
+    tail -20 "${out}/${screen}" >&2
+    exit 1
+  }
+}
+
+start="$(date +%s.%N)"
+run_stage screen.base.txt "${base_command[@]}"
+# Settled base monolayer -> create_atoms lines (created at rest in chute.liggghts).
+awk 'found { printf "create_atoms 1 single %s %s %s units box\n", $2, $3, $4 }
+     /^ITEM: ATOMS/ { found = 1 }' "${out}/base_dump.txt" > "${out}/base_atoms.liggghts"
+base_count="$(wc -l < "${out}/base_atoms.liggghts")"
+(( base_count > 0 )) || { echo "run_dem.sh: the base stage produced no base spheres" >&2; exit 1; }
+run_stage screen.txt "${chute_command[@]}"
+end="$(date +%s.%N)"
+wall="$(awk -v a="${start}" -v b="${end}" 'BEGIN { printf "%.1f", b - a }')"
+atoms="$(awk '/^ITEM: NUMBER OF ATOMS/ { getline; print; exit }' "${out}/dump.0.txt")"
+
+cat > "${out}/provenance.txt" <<PROV
+case: ${name}
+decks: cases/dem/{setup,base,chute}.liggghts (copies in this folder), PSD: ${psd_csv}
+commands: (cd ${out} && ${base_command[*]})
+          (cd ${out} && ${chute_command[*]})
+liggghts: ${version}
+package: ${package}
+host cores: $(nproc), process: serial, nice 19
+box: lx = ${lx} m, ly = ${ly} m (periodic), floor z = 0
+base: ${base_count} fixed spheres, d = 0.00125 m (settled random monolayer)
+bed particles requested: ${nflow}
+atoms in the first flow dump (base + bed): ${atoms}
+theta: ${theta} deg
+dt: ${dt} s
+settling: ${settle_steps} steps (${settle_time} s)
+flow: ${flow_steps} steps (${flow_time} s), dump every ${dump_every} steps (${dump_interval} s)
+wall time: ${wall} s
+finished: $(date -u +%Y-%m-%dT%H:%M:%SZ)
+PROV
+echo "run_dem.sh: ${name} run finished in ${wall} s; dumps in ${out}"

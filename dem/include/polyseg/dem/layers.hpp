@@ -1,0 +1,65 @@
+#pragma once
+// Layer-wise PSDs, moments and quadratures of a DEM frame (thesis §5.5.2, Figs. 5.11, 5.13).
+//
+// A layer is a slab of heights [bottom, top) above the base (m); a particle belongs to it when
+// its centre does. Its volume-based PSD is the volume fraction of each size class (particles
+// are assigned to the nearest class diameter, as DEM particles carry exactly the class sizes
+// of the inserted sieve classes); its moments M_0..M_{2n-1} (M_0 = 1) are those of the
+// particle sample (pbe::moments_from_samples, each particle weighted by its volume), and the
+// n-node quadrature comes from inverting them with pbe::QuadratureInverter (product-
+// difference by default, as the thesis). If the inversion gives fewer than n nodes (a layer
+// holding a single class), the missing nodes get phi = 0, xi = M_1, sigma = 0; an empty layer
+// has particles = 0 and no moments.
+#include <span>
+#include <string>
+#include <vector>
+
+#include "polyseg/dem/particles.hpp"
+#include "polyseg/pbe/inversion.hpp"
+
+namespace polyseg::dem {
+
+struct LayerSpec {
+  std::string name;
+  double bottom = 0.0;  ///< m above the base
+  double top = 0.0;     ///< m above the base
+};
+
+/// The thesis's bottom, middle and top layers, 4 mm each from the base (§5.5).
+std::vector<LayerSpec> default_layers();
+
+/// Size classes (strictly increasing diameters, m); a diameter belongs to the nearest class.
+class SizeClasses {
+ public:
+  /// Throws SettingsError on empty, non-positive or non-increasing diameters.
+  explicit SizeClasses(std::vector<double> diameters);
+  std::size_t size() const { return diameters_.size(); }
+  const std::vector<double>& diameters() const { return diameters_; }
+  std::size_t classify(double diameter) const;
+
+ private:
+  std::vector<double> diameters_;
+};
+
+struct LayerState {
+  std::string name;
+  std::size_t particles = 0;
+  std::vector<double> class_volume_fraction;  ///< per size class, sums to 1 (empty layer: 0)
+  std::vector<double> moments;                ///< M_0..M_{2n-1}, empty for an empty layer
+  std::vector<double> weights, nodes, weighted_nodes;  ///< n entries each
+  pbe::InversionStatus status = pbe::InversionStatus::invalid_input;
+};
+
+/// PSD, moments and n-node quadrature of the particles with the given diameters.
+LayerState analyse_layer(const std::string& name, std::span<const double> diameters,
+                         const SizeClasses& classes, int nodes, pbe::QuadratureInverter& inverter);
+
+/// Splits the non-base particles of a frame into layers (heights above `base`) and analyses
+/// each; `is_base` marks the fixed particles (same length as the frame, empty = none).
+std::vector<LayerState> analyse_layers(const ParticleFrame& frame,
+                                       std::span<const unsigned char> is_base, double base,
+                                       std::span<const LayerSpec> layers,
+                                       const SizeClasses& classes, int nodes,
+                                       pbe::QuadratureInverter& inverter);
+
+}  // namespace polyseg::dem

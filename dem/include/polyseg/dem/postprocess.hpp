@@ -1,0 +1,88 @@
+#pragma once
+// DEM post-processing driver (the library behind `polyseg dem-postprocess`).
+//
+// Reads a sequence of frames (LIGGGHTS dump files, or particle CSVs), and writes to
+// settings.output_directory:
+//   layers.csv   t,layer,M0..M{2n-1},phi_1..n,xi_1..n,sigma_1..n   (see layers_csv.hpp)
+//   psd.csv      t,layer,particles,diameter_m,volume_fraction   one row per size class
+//   series.csv   t,particles,base_height_m,surface_height_m,bed_depth_m,mean_ux_m_s,
+//                mean_ux_flowing_m_s   (volume-weighted mean v_x of the bed, of all bed
+//                particles and of those below the free surface)
+//   profile.csv  z,u,solid_fraction,shear_rate   time average over the steady window;
+//                z in m above the base (bin centres), u in m/s, shear rate in 1/s
+//   summary.csv  quantity,value   frames, times, steady-state times, averaging window
+// Times are from the start of the flow: t = timestep * time_step for dumps (the deck resets
+// the step counter at the gravity rotation); CSV frame k has t = k * csv_frame_interval.
+//
+// Base: mean top of the particles of base_types (bed.hpp), or base_height when set (needed
+// when the input has no types). Free surface: half the bulk solid fraction (bed.hpp). Layers
+// are heights above the base. The steady window for profile.csv is [average_from,
+// average_to]; unset, it is the second half of the run.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polyseg/dem/layers.hpp"
+#include "polyseg/pbe/inversion.hpp"
+
+namespace polyseg::dem {
+
+enum class InputFormat { automatic, liggghts_dump, csv };
+
+struct PostprocessSettings {
+  /// Input files, or directories whose `dump_prefix`*`dump_suffix` (dumps) or *.csv files are
+  /// taken in numeric order.
+  std::vector<std::filesystem::path> inputs;
+  InputFormat format = InputFormat::automatic;  ///< automatic: by extension (.csv = CSV)
+  std::string dump_prefix = "dump.";
+  std::string dump_suffix = ".txt";
+  double time_step = 0.0;            ///< s, DEM time step (required for dumps)
+  double csv_frame_interval = 0.0;   ///< s between CSV frames (required for several CSVs)
+  std::optional<double> first_time;  ///< drop frames before this time (s)
+
+  /// Size classes: the PSD file (diameter_m,volume_fraction CSV) or explicit diameters.
+  std::filesystem::path psd_file;
+  std::vector<double> class_diameters;
+
+  std::vector<int> base_types{1};
+  std::optional<double> base_height;  ///< m; overrides the base particles
+  std::vector<LayerSpec> layers = default_layers();
+  int nodes = 2;
+  pbe::InversionMethod inversion = pbe::InversionMethod::product_difference;
+
+  double profile_bin_width = 0.25e-3;  ///< m
+  double profile_height = 0.03;        ///< m above the base covered by profile.csv
+  /// Cell lengths L_x, L_y (m); needed when the input has no box (CSV).
+  std::optional<double> length_x, length_y;
+  std::optional<double> average_from, average_to;  ///< s, steady window for profile.csv
+
+  /// Steady-state tests (steady.hpp): flow speed within this fraction of its mean, layer M_1
+  /// within this fraction of its total change; the remainder must last min_steady_duration.
+  double flow_tolerance = 0.05;
+  double segregation_tolerance = 0.2;
+  double min_steady_duration = 1.0;
+
+  std::filesystem::path output_directory;
+};
+
+struct PostprocessSummary {
+  std::size_t frames = 0;
+  double first_time = 0.0, last_time = 0.0;
+  std::size_t bed_particles = 0, base_particles = 0;
+  double base_height = 0.0;
+  double mean_bed_depth = 0.0;  ///< over the steady window
+  double average_from = 0.0, average_to = 0.0;
+  std::optional<double> flow_steady_from;
+  std::vector<std::pair<std::string, std::optional<double>>> segregation_steady_from;
+  std::vector<std::filesystem::path> written;
+};
+
+/// Reads settings.psd_file into diameters (m) and volume fractions; errors name file and line.
+void read_psd_csv(const std::filesystem::path& file, std::vector<double>& diameters,
+                  std::vector<double>& volume_fractions);
+
+/// Runs the post-processing; throws SettingsError / InputFileError on bad settings or input.
+PostprocessSummary postprocess(const PostprocessSettings& settings);
+
+}  // namespace polyseg::dem

@@ -1,0 +1,264 @@
+#include "polyseg/dem/postprocess.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+
+#include "frame_source.hpp"
+#include "polyseg/dem/bed.hpp"
+#include "polyseg/dem/errors.hpp"
+#include "polyseg/dem/layers_csv.hpp"
+#include "polyseg/dem/profiles.hpp"
+#include "polyseg/dem/steady.hpp"
+#include "polyseg/pbe/config.hpp"
+
+namespace polyseg::dem {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string number(double value) {
+  char buffer[32];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::general, 10);
+  return std::string(buffer, result.ptr);
+}
+
+void check_settings(const PostprocessSettings& s) {
+  if (s.inputs.empty()) throw SettingsError("inputs: give at least one dump/CSV file or directory");
+  if (s.output_directory.empty()) throw SettingsError("output_directory: must be set");
+  if (s.nodes < 1 || s.nodes > pbe::kMaxNodes)
+    throw SettingsError("nodes: " + std::to_string(s.nodes) + " is outside [1, " +
+                        std::to_string(pbe::kMaxNodes) + "]");
+  if (s.layers.empty()) throw SettingsError("layers: need at least one layer");
+  for (const auto& layer : s.layers)
+    if (layer.name.empty() || !(layer.top > layer.bottom))
+      throw SettingsError("layers: layer '" + layer.name + "' needs a name and top > bottom");
+  if (!(s.profile_bin_width > 0.0) || !(s.profile_height > 0.0))
+    throw SettingsError("profile_bin_width and profile_height must be positive");
+  if (!(s.flow_tolerance > 0.0) || !(s.segregation_tolerance > 0.0) || s.min_steady_duration < 0.0)
+    throw SettingsError(
+        "flow_tolerance and segregation_tolerance must be positive, min_steady_duration >= 0");
+}
+
+/// Per-frame geometry: base mask, base height, cell area, free surface.
+struct FrameGeometry {
+  std::vector<unsigned char> is_base;
+  std::size_t base_particles = 0;
+  double base = 0.0, surface = 0.0, area = 0.0;
+};
+
+FrameGeometry frame_geometry(const ParticleFrame& frame, const PostprocessSettings& s) {
+  FrameGeometry g;
+  g.is_base.assign(frame.size(), 0);
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    g.is_base[i] = is_base_type(frame.type[i], s.base_types);
+    g.base_particles += g.is_base[i];
+  }
+  g.base = s.base_height ? *s.base_height : base_height(frame, s.base_types);
+  const double lx = s.length_x ? *s.length_x : (frame.box.known ? frame.box.length(0) : 0.0);
+  const double ly = s.length_y ? *s.length_y : (frame.box.known ? frame.box.length(1) : 0.0);
+  if (!(lx > 0.0) || !(ly > 0.0))
+    throw SettingsError("length_x, length_y: the input has no box; give the cell lengths (m)");
+  g.area = lx * ly;
+  std::vector<unsigned char> bed(frame.size());
+  double top = g.base, diameter_sum = 0.0;
+  std::size_t bed_count = 0;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    bed[i] = !g.is_base[i];
+    if (!bed[i]) continue;
+    top = std::max(top, frame.z[i] + 0.5 * frame.diameter[i]);
+    diameter_sum += frame.diameter[i];
+    ++bed_count;
+  }
+  if (bed_count == 0)
+    throw SettingsError("frame at t = " + number(frame.time) + " s has no bed particle");
+  const auto profile = solid_fraction_profile(frame, bed, g.base, top + s.profile_bin_width,
+                                              s.profile_bin_width, g.area);
+  g.surface =
+      free_surface_height(profile, g.base + 2.0 * diameter_sum / static_cast<double>(bed_count));
+  return g;
+}
+
+struct SeriesPoint {
+  double time = 0.0;
+  std::size_t particles = 0;
+  double base = 0.0, surface = 0.0, mean_ux = 0.0, mean_ux_flowing = 0.0;
+};
+
+std::ofstream open_output(const fs::path& path, PostprocessSummary& summary) {
+  std::ofstream out(path);
+  if (!out) throw SettingsError("output_directory: cannot write '" + path.string() + "'");
+  summary.written.push_back(path);
+  return out;
+}
+
+}  // namespace
+
+PostprocessSummary postprocess(const PostprocessSettings& settings) {
+  check_settings(settings);
+  std::vector<double> diameters = settings.class_diameters, fractions;
+  if (!settings.psd_file.empty()) read_psd_csv(settings.psd_file, diameters, fractions);
+  const SizeClasses classes(diameters);
+  const auto files = detail::collect_frame_files(settings);
+  for (const auto& file : files)
+    if (!file.csv && !(settings.time_step > 0.0))
+      throw SettingsError("time_step: the DEM time step (s) is required to time dump frames");
+  if (files.size() > 1 && files.front().csv && !(settings.csv_frame_interval > 0.0))
+    throw SettingsError("csv_frame_interval: required (s) when several CSV frames are given");
+
+  fs::create_directories(settings.output_directory);
+  PostprocessSummary summary;
+  std::ofstream layers_out = open_output(settings.output_directory / "layers.csv", summary);
+  std::ofstream psd_out = open_output(settings.output_directory / "psd.csv", summary);
+  layers_out << layers_csv_header(settings.nodes) << '\n';
+  psd_out << "t,layer,particles,diameter_m,volume_fraction\n";
+
+  pbe::QuadratureInverter inverter(settings.inversion);
+  std::vector<SeriesPoint> series;
+  std::vector<std::vector<double>> layer_m1(settings.layers.size());
+  std::vector<std::vector<double>> layer_times(settings.layers.size());
+
+  detail::for_each_frame(files, settings, [&](const ParticleFrame& frame) {
+    const FrameGeometry g = frame_geometry(frame, settings);
+    const auto states = analyse_layers(frame, g.is_base, g.base, settings.layers, classes,
+                                       settings.nodes, inverter);
+    for (std::size_t l = 0; l < states.size(); ++l) {
+      const auto& state = states[l];
+      if (state.particles == 0) continue;
+      layers_out << layers_csv_row(state.name, {frame.time, state.moments, state.weights,
+                                                state.nodes, state.weighted_nodes})
+                 << '\n';
+      for (std::size_t c = 0; c < classes.size(); ++c)
+        psd_out << number(frame.time) << ',' << state.name << ',' << state.particles << ','
+                << number(classes.diameters()[c]) << ',' << number(state.class_volume_fraction[c])
+                << '\n';
+      layer_times[l].push_back(frame.time);
+      layer_m1[l].push_back(state.moments[1]);
+    }
+    SeriesPoint point{frame.time, frame.size() - g.base_particles, g.base, g.surface, 0.0, 0.0};
+    double volume = 0.0, momentum = 0.0, volume_flowing = 0.0, momentum_flowing = 0.0;
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+      if (g.is_base[i]) continue;
+      const double v = std::pow(frame.diameter[i], 3);
+      volume += v;
+      momentum += v * frame.vx[i];
+      if (frame.z[i] <= g.surface) {
+        volume_flowing += v;
+        momentum_flowing += v * frame.vx[i];
+      }
+    }
+    point.mean_ux = momentum / volume;
+    point.mean_ux_flowing = volume_flowing > 0.0 ? momentum_flowing / volume_flowing : 0.0;
+    if (series.empty()) {
+      summary.base_particles = g.base_particles;
+      summary.base_height = g.base;
+    }
+    series.push_back(point);
+  });
+  if (series.empty()) throw SettingsError("first_time: no frame at or after the first time");
+
+  std::vector<double> times, speeds;
+  for (const auto& p : series) {
+    times.push_back(p.time);
+    speeds.push_back(p.mean_ux_flowing);
+  }
+  summary.frames = series.size();
+  summary.first_time = times.front();
+  summary.last_time = times.back();
+  summary.bed_particles = series.front().particles;
+  {
+    // Tolerance relative to the speed over the last min_steady_duration of the run.
+    double tail_sum = 0.0;
+    std::size_t tail_count = 0;
+    for (std::size_t k = 0; k < times.size(); ++k)
+      if (times[k] >= summary.last_time - settings.min_steady_duration) {
+        tail_sum += speeds[k];
+        ++tail_count;
+      }
+    const double tolerance =
+        settings.flow_tolerance * std::abs(tail_sum / static_cast<double>(tail_count));
+    summary.flow_steady_from =
+        steady_state_time(times, speeds, tolerance, settings.min_steady_duration);
+  }
+  for (std::size_t l = 0; l < settings.layers.size(); ++l) {
+    std::optional<double> steady;
+    if (layer_m1[l].size() > 1) {
+      const double change = std::abs(layer_m1[l].back() - layer_m1[l].front());
+      steady =
+          steady_state_time(layer_times[l], layer_m1[l], settings.segregation_tolerance * change,
+                            settings.min_steady_duration);
+    }
+    summary.segregation_steady_from.emplace_back(settings.layers[l].name, steady);
+  }
+
+  summary.average_from = settings.average_from ? *settings.average_from
+                         : summary.flow_steady_from
+                             ? *summary.flow_steady_from
+                             : 0.5 * (summary.first_time + summary.last_time);
+  summary.average_to = settings.average_to ? *settings.average_to : summary.last_time;
+  double depth_sum = 0.0;
+  std::size_t depth_count = 0;
+  {
+    std::ofstream out = open_output(settings.output_directory / "series.csv", summary);
+    out << "t,particles,base_height_m,surface_height_m,bed_depth_m,mean_ux_m_s,mean_ux_flowing_m_"
+           "s\n";
+    for (const auto& p : series) {
+      out << number(p.time) << ',' << p.particles << ',' << number(p.base) << ','
+          << number(p.surface) << ',' << number(p.surface - p.base) << ',' << number(p.mean_ux)
+          << ',' << number(p.mean_ux_flowing) << '\n';
+      if (p.time >= summary.average_from - 1e-12 && p.time <= summary.average_to + 1e-12) {
+        depth_sum += p.surface - p.base;
+        ++depth_count;
+      }
+    }
+  }
+  if (depth_count == 0)
+    throw SettingsError("average_from, average_to: no frame in [" + number(summary.average_from) +
+                        ", " + number(summary.average_to) + "] s");
+  summary.mean_bed_depth = depth_sum / static_cast<double>(depth_count);
+
+  // Second pass: the time-averaged profiles over the steady window.
+  std::optional<ProfileAccumulator> accumulator;
+  detail::for_each_frame(files, settings, [&](const ParticleFrame& frame) {
+    if (frame.time < summary.average_from - 1e-12 || frame.time > summary.average_to + 1e-12)
+      return;
+    const FrameGeometry g = frame_geometry(frame, settings);
+    if (!accumulator)
+      accumulator.emplace(settings.profile_height, settings.profile_bin_width, g.area);
+    accumulator->add(frame, g.is_base, g.base);
+  });
+  const FlowProfile profile = accumulator->result();
+  {
+    std::ofstream out = open_output(settings.output_directory / "profile.csv", summary);
+    out << "z,u,solid_fraction,shear_rate\n";
+    for (std::size_t k = 0; k < profile.height.size(); ++k)
+      out << number(profile.height[k]) << ',' << number(profile.velocity[k]) << ','
+          << number(profile.solid_fraction[k]) << ',' << number(profile.shear_rate[k]) << '\n';
+  }
+  {
+    std::ofstream out = open_output(settings.output_directory / "summary.csv", summary);
+    auto optional = [](const std::optional<double>& t) {
+      return t ? number(*t) : std::string("none");
+    };
+    out << "quantity,value\n"
+        << "frames," << summary.frames << '\n'
+        << "first_time_s," << number(summary.first_time) << '\n'
+        << "last_time_s," << number(summary.last_time) << '\n'
+        << "bed_particles," << summary.bed_particles << '\n'
+        << "base_particles," << summary.base_particles << '\n'
+        << "base_height_m," << number(summary.base_height) << '\n'
+        << "mean_bed_depth_m," << number(summary.mean_bed_depth) << '\n'
+        << "average_from_s," << number(summary.average_from) << '\n'
+        << "average_to_s," << number(summary.average_to) << '\n'
+        << "profile_frames," << profile.frames << '\n'
+        << "flow_steady_from_s," << optional(summary.flow_steady_from) << '\n';
+    for (const auto& [name, t] : summary.segregation_steady_from)
+      out << "segregation_steady_from_s_" << name << ',' << optional(t) << '\n';
+  }
+  return summary;
+}
+
+}  // namespace polyseg::dem

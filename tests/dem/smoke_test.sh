@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# ctest driver: runs the smoke DEM case with the packaged LIGGGHTS and checks its dumps with
+# the dem post-processing. Usage: smoke_test.sh <source dir> <work dir> <smoke_check binary>
+# Fails (never skips) when the liggghts binary is missing.
+set -euo pipefail
+source_dir="$1"
+work_dir="$2"
+checker="$3"
+if ! command -v liggghts > /dev/null; then
+  echo "FAILED: the LIGGGHTS binary 'liggghts' is not installed; the DEM smoke test needs it." >&2
+  echo "Install Debian's package: apt-get install -y --no-install-recommends liggghts (scripts/setup.sh)" >&2
+  exit 1
+fi
+rm -rf "${work_dir}"
+bash "${source_dir}/cases/dem/run_dem.sh" --smoke --out "${work_dir}/run"
+"${checker}" "${work_dir}/run" "${source_dir}/cases/psd/table51_10class.csv" "${work_dir}/post"
