@@ -10,3 +10,8 @@ target_compile_options(polyseg_dem PRIVATE ${POLYSEG_WARNINGS})
 target_include_directories(polyseg_dem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:include>)
 target_link_libraries(polyseg_dem PUBLIC PolySeg::pbe)
+
+# Stand-alone front end of polyseg::dem::postprocess (the same options as `polyseg dem-postprocess`).
+add_executable(polyseg_dem_postprocess tools/postprocess_main.cpp)
+target_compile_options(polyseg_dem_postprocess PRIVATE ${POLYSEG_WARNINGS})
+target_link_libraries(polyseg_dem_postprocess PRIVATE PolySeg::dem)
