@@ -15,6 +15,10 @@ option(POLYSEG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(POLYSEG_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 
 set(POLYSEG_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+  list(APPEND POLYSEG_WARNINGS -Wno-restrict)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(pbe)

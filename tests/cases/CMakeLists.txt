@@ -1,4 +1,4 @@
 polyseg_add_test(polyseg_cases_tests
-  SOURCES scene_reader_test.cpp layers_test.cpp checkpoint_test.cpp
+  SOURCES scene_reader_test.cpp layers_test.cpp checkpoint_test.cpp chute_physics_test.cpp
   LIBRARIES PolySeg::cases)
 target_compile_definitions(polyseg_cases_tests PRIVATE POLYSEG_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

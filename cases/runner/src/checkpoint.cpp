@@ -83,6 +83,8 @@ std::uint64_t scene_fingerprint(const std::filesystem::path& scene_file,
   std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::uint64_t hash = fnv1a(1469598103934665603ULL, content.data(), content.size());
   for (const auto& assignment : overrides) {
+    // Extending a run (--set output.end_time=...) continues the same scene.
+    if (assignment.rfind("output.end_time", 0) == 0) continue;
     hash = fnv1a(hash, assignment.data(), assignment.size());
     hash = fnv1a(hash, "\n", 1);
   }

@@ -24,7 +24,8 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& check
 /// Throws std::runtime_error naming the file when it is missing, truncated or not a checkpoint.
 Checkpoint read_checkpoint(const std::filesystem::path& file);
 
-/// FNV-1a over the scene file's bytes and the overrides.
+/// FNV-1a over the scene file's bytes and the overrides, except output.end_time overrides,
+/// so that a finished run can be extended with --restart --set output.end_time=...
 std::uint64_t scene_fingerprint(const std::filesystem::path& scene_file,
                                 const std::vector<std::string>& overrides);
 
