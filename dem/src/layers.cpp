@@ -10,7 +10,34 @@
 namespace polyseg::dem {
 
 std::vector<LayerSpec> default_layers() {
-  return {{"bottom", 0.0, 4e-3}, {"middle", 4e-3, 8e-3}, {"top", 8e-3, 12e-3}};
+  return {{"bottom", 0.0, 4e-3, LayerAnchor::base},
+          {"middle", 4e-3, 8e-3, LayerAnchor::base},
+          {"top", 8e-3, 12e-3, LayerAnchor::base}};
+}
+
+std::vector<LayerSpec> surface_anchored_layers() {
+  return {{"bottom", 0.0, 4e-3, LayerAnchor::base},
+          {"middle", -2e-3, 2e-3, LayerAnchor::middle},
+          {"top", -4e-3, 0.0, LayerAnchor::surface}};
+}
+
+LayerAnchor parse_layer_anchor(const std::string& name) {
+  if (name == "base") return LayerAnchor::base;
+  if (name == "middle") return LayerAnchor::middle;
+  if (name == "surface") return LayerAnchor::surface;
+  throw SettingsError("layer anchor '" + name + "' is unknown (valid: base, middle, surface)");
+}
+
+const char* to_string(LayerAnchor anchor) {
+  switch (anchor) {
+    case LayerAnchor::base:
+      return "base";
+    case LayerAnchor::middle:
+      return "middle";
+    case LayerAnchor::surface:
+      return "surface";
+  }
+  return "base";
 }
 
 SizeClasses::SizeClasses(std::vector<double> diameters) : diameters_(std::move(diameters)) {
@@ -68,7 +95,7 @@ LayerState analyse_layer(const std::string& name, std::span<const double> diamet
 
 std::vector<LayerState> analyse_layers(const ParticleFrame& frame,
                                        std::span<const unsigned char> is_base, double base,
-                                       std::span<const LayerSpec> layers,
+                                       double surface, std::span<const LayerSpec> layers,
                                        const SizeClasses& classes, int nodes,
                                        pbe::QuadratureInverter& inverter) {
   if (!is_base.empty() && is_base.size() != frame.size())
@@ -76,10 +103,13 @@ std::vector<LayerState> analyse_layers(const ParticleFrame& frame,
   std::vector<LayerState> states;
   std::vector<double> diameters;
   for (const auto& layer : layers) {
+    const double level = layer.anchor == LayerAnchor::base     ? base
+                         : layer.anchor == LayerAnchor::middle ? 0.5 * (base + surface)
+                                                               : surface;
     diameters.clear();
     for (std::size_t i = 0; i < frame.size(); ++i) {
       if (!is_base.empty() && is_base[i]) continue;
-      const double height = frame.z[i] - base;
+      const double height = frame.z[i] - level;
       if (height >= layer.bottom && height < layer.top) diameters.push_back(frame.diameter[i]);
     }
     states.push_back(analyse_layer(layer.name, diameters, classes, nodes, inverter));

@@ -123,8 +123,8 @@ PostprocessSummary postprocess(const PostprocessSettings& settings) {
 
   detail::for_each_frame(files, settings, [&](const ParticleFrame& frame) {
     const FrameGeometry g = frame_geometry(frame, settings);
-    const auto states = analyse_layers(frame, g.is_base, g.base, settings.layers, classes,
-                                       settings.nodes, inverter);
+    const auto states = analyse_layers(frame, g.is_base, g.base, g.surface, settings.layers,
+                                       classes, settings.nodes, inverter);
     for (std::size_t l = 0; l < states.size(); ++l) {
       const auto& state = states[l];
       if (state.particles == 0) continue;

@@ -3,8 +3,12 @@
 // options). Every option maps to a PostprocessSettings field:
 //   --input PATH (repeatable) --psd CSV --dt S --out DIR [--csv-interval S] [--first-time S]
 //   [--base-types 1,3] [--base-height M] [--nodes N] [--inversion pd|wheeler]
-//   [--layers name:bottom:top,...  (m above the base)] [--bin M] [--profile-height M]
+//   [--layer-set thesis|runner] [--layers name[:anchor]:bottom:top,...] [--bin M]
+//   [--profile-height M]
 //   [--length-x M --length-y M] [--average-from S] [--average-to S] [--min-steady S]
+// --layer-set thesis: three 4 mm layers stacked from the base (default); runner: the continuum
+// runner's bottom / middle (centred at h/2) / top (below the surface) layers. --layers gives
+// them explicitly, offsets in m from the anchor (base, middle or surface; default base).
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -80,19 +84,31 @@ polyseg::dem::PostprocessSettings parse(int argc, char** argv) {
       s.base_types.clear();
       for (const auto& type : split(value, ','))
         s.base_types.push_back(static_cast<int>(to_number(option, type)));
+    } else if (option == "--layer-set") {
+      if (value == "thesis")
+        s.layers = polyseg::dem::default_layers();
+      else if (value == "runner")
+        s.layers = polyseg::dem::surface_anchored_layers();
+      else
+        throw SettingsError("--layer-set: '" + value + "' is unknown (valid: thesis, runner)");
     } else if (option == "--layers") {
       s.layers.clear();
       for (const auto& spec : split(value, ',')) {
         const auto parts = split(spec, ':');
-        if (parts.size() != 3)
-          throw SettingsError("--layers: '" + spec + "' is not name:bottom:top");
-        s.layers.push_back({parts[0], to_number(option, parts[1]), to_number(option, parts[2])});
+        if (parts.size() != 3 && parts.size() != 4)
+          throw SettingsError("--layers: '" + spec + "' is not name[:anchor]:bottom:top");
+        const bool anchored = parts.size() == 4;
+        s.layers.push_back({parts[0], to_number(option, parts[anchored ? 2 : 1]),
+                            to_number(option, parts[anchored ? 3 : 2]),
+                            anchored ? polyseg::dem::parse_layer_anchor(parts[1])
+                                     : polyseg::dem::LayerAnchor::base});
       }
     } else {
       throw SettingsError(
           "unknown option '" + option +
           "' (valid: --input --psd --dt --out --csv-interval --first-time --base-types "
-          "--base-height --nodes --inversion --layers --bin --profile-height --length-x "
+          "--base-height --nodes --inversion --layer-set --layers --bin --profile-height "
+          "--length-x "
           "--length-y --average-from --average-to --min-steady)");
     }
   }

@@ -126,7 +126,8 @@ TEST(AnalyseLayers, ParticlesGoToTheLayerOfTheirCentreAboveTheBase) {
   const auto layers = default_layers();
   const SizeClasses classes({1e-3, 2e-3});
   QuadratureInverter inverter(InversionMethod::product_difference);
-  const auto states = analyse_layers(frame, is_base, base, layers, classes, 2, inverter);
+  const auto states =
+      analyse_layers(frame, is_base, base, base + 16e-3, layers, classes, 2, inverter);
   ASSERT_EQ(states.size(), 3u);
   EXPECT_EQ(states[0].name, "bottom");
   EXPECT_EQ(states[0].particles, 2u);
@@ -143,6 +144,46 @@ TEST(DefaultLayers, ThesisBottomMiddleTopOfFourMillimetres) {
   EXPECT_EQ(layers[2].name, "top");
   EXPECT_DOUBLE_EQ(layers[1].bottom, 4e-3);
   EXPECT_DOUBLE_EQ(layers[2].top, 12e-3);
+}
+
+}  // namespace
+}  // namespace polyseg::dem
+
+namespace polyseg::dem {
+namespace {
+
+TEST(AnalyseLayers, SurfaceAnchoredLayersFollowTheBedDepth) {
+  // Base at 1 mm, surface at 17 mm (h = 16 mm): runner layers bottom [0, 4) above the base,
+  // middle [6, 10) above the base (4 mm centred at h/2), top [12, 16) above the base.
+  const double base = 1e-3, surface = 17e-3;
+  ParticleFrame frame;
+  const double heights[] = {3.9e-3, 5.9e-3, 6.0e-3, 9.9e-3, 10.0e-3, 11.9e-3, 12.0e-3, 15.9e-3};
+  for (double h : heights) {
+    frame.id.push_back(static_cast<std::int64_t>(frame.size()) + 1);
+    frame.type.push_back(2);
+    frame.diameter.push_back(1e-3);
+    frame.x.push_back(0.0);
+    frame.y.push_back(0.0);
+    frame.z.push_back(base + h);
+    frame.vx.push_back(0.0);
+    frame.vy.push_back(0.0);
+    frame.vz.push_back(0.0);
+  }
+  const auto layers = surface_anchored_layers();
+  const SizeClasses classes({1e-3});
+  QuadratureInverter inverter(InversionMethod::product_difference);
+  const auto states = analyse_layers(frame, {}, base, surface, layers, classes, 1, inverter);
+  EXPECT_EQ(states[0].particles, 1u);  // 3.9
+  EXPECT_EQ(states[1].particles, 2u);  // 6.0, 9.9
+  EXPECT_EQ(states[2].particles, 2u);  // 12.0, 15.9
+  EXPECT_EQ(parse_layer_anchor("surface"), LayerAnchor::surface);
+  EXPECT_STREQ(to_string(LayerAnchor::middle), "middle");
+  try {
+    parse_layer_anchor("free_surface");
+    FAIL();
+  } catch (const SettingsError& error) {
+    EXPECT_NE(std::string(error.what()).find("valid: base, middle, surface"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -1,10 +1,15 @@
 #pragma once
 // Layer-wise PSDs, moments and quadratures of a DEM frame (thesis §5.5.2, Figs. 5.11, 5.13).
 //
-// A layer is a slab of heights [bottom, top) above the base (m); a particle belongs to it when
-// its centre does. Its volume-based PSD is the volume fraction of each size class (particles
-// are assigned to the nearest class diameter, as DEM particles carry exactly the class sizes
-// of the inserted sieve classes); its moments M_0..M_{2n-1} (M_0 = 1) are those of the
+// A layer is a slab of heights [level + bottom, level + top) (m), where the level is that of
+// its anchor: the base, the middle of the bed (base + h/2) or the free surface (base + h), with
+// h the bed depth of the frame; a particle belongs to it when its centre does. The thesis's
+// layers (§5.5: "three superimposed layers ... each 4 mm high") are stacked from the base
+// (default_layers); the continuum runner's layers.csv uses bottom 0-4 mm, middle 4 mm centred
+// at h/2, top the 4 mm below the surface (surface_anchored_layers), and a comparison needs the
+// same definition on both sides. Its volume-based PSD is the volume fraction of each size class
+// (particles are assigned to the nearest class diameter, as DEM particles carry exactly the class
+// sizes of the inserted sieve classes); its moments M_0..M_{2n-1} (M_0 = 1) are those of the
 // particle sample (pbe::moments_from_samples, each particle weighted by its volume), and the
 // n-node quadrature comes from inverting them with pbe::QuadratureInverter (product-
 // difference by default, as the thesis). If the inversion gives fewer than n nodes (a layer
@@ -19,14 +24,25 @@
 
 namespace polyseg::dem {
 
+enum class LayerAnchor { base, middle, surface };
+
 struct LayerSpec {
   std::string name;
-  double bottom = 0.0;  ///< m above the base
-  double top = 0.0;     ///< m above the base
+  double bottom = 0.0;  ///< m from the anchor level (negative = below it)
+  double top = 0.0;     ///< m from the anchor level
+  LayerAnchor anchor = LayerAnchor::base;
 };
 
-/// The thesis's bottom, middle and top layers, 4 mm each from the base (§5.5).
+/// "base" / "middle" / "surface"; throws SettingsError listing the valid names.
+LayerAnchor parse_layer_anchor(const std::string& name);
+const char* to_string(LayerAnchor anchor);
+
+/// The thesis's bottom, middle and top layers, 4 mm each stacked from the base (§5.5).
 std::vector<LayerSpec> default_layers();
+
+/// The continuum runner's layers: bottom 0-4 mm above the base, middle the 4 mm centred at
+/// half the bed depth, top the 4 mm below the free surface.
+std::vector<LayerSpec> surface_anchored_layers();
 
 /// Size classes (strictly increasing diameters, m); a diameter belongs to the nearest class.
 class SizeClasses {
@@ -54,11 +70,12 @@ struct LayerState {
 LayerState analyse_layer(const std::string& name, std::span<const double> diameters,
                          const SizeClasses& classes, int nodes, pbe::QuadratureInverter& inverter);
 
-/// Splits the non-base particles of a frame into layers (heights above `base`) and analyses
-/// each; `is_base` marks the fixed particles (same length as the frame, empty = none).
+/// Splits the non-base particles of a frame into layers (base and free-surface heights as z
+/// coordinates) and analyses each; `is_base` marks the fixed particles (same length as the
+/// frame, empty = none).
 std::vector<LayerState> analyse_layers(const ParticleFrame& frame,
                                        std::span<const unsigned char> is_base, double base,
-                                       std::span<const LayerSpec> layers,
+                                       double surface, std::span<const LayerSpec> layers,
                                        const SizeClasses& classes, int nodes,
                                        pbe::QuadratureInverter& inverter);
 

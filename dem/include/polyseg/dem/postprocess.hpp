@@ -16,8 +16,9 @@
 //
 // Base: mean top of the particles of base_types (bed.hpp), or base_height when set (needed
 // when the input has no types). Free surface: half the bulk solid fraction (bed.hpp). Layers
-// are heights above the base. The steady window for profile.csv is [average_from,
-// average_to]; unset, it is the second half of the run.
+// are anchored at the base, the middle of the bed or the free surface (layers.hpp); the
+// default is the thesis's three 4 mm layers stacked from the base. The steady window for
+// profile.csv is [average_from, average_to]; unset, it is the second half of the run.
 #include <filesystem>
 #include <optional>
 #include <string>
