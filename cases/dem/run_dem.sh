@@ -3,14 +3,16 @@
 # LIGGGHTS binary, one serial process under `nice -n 19`.
 #
 #   run_dem.sh [--smoke] [--theta DEG] [--flow-time S] [--settle-time S] [--dt S]
-#              [--dump-interval S] [--psd CSV] [--out DIR]
+#              [--dump-interval S] [--psd CSV] [--particles N] [--out DIR]
 #
 # --smoke: 1 cm x 0.5 cm x ~9 mm bed of 400 particles, 0.15 s of settling and 0.05 s of flow,
 #          for the test suite (well under a minute).
 # Default (full case): 2 cm x 1 cm periodic cell, 3000 bed particles (thesis §5.4.2), 0.3 s of
 #          settling, then the flow for --flow-time seconds.
 # The PSD comes from a CSV with columns diameter_m,volume_fraction (default: the chute scene's
-# cases/psd/table51_10class.csv). Dumps (LIGGGHTS text, one file per dump) and the log go to
+# cases/psd/table51_10class.csv; cases/dem/mono_1.25mm.csv is the monodisperse bed of the
+# thesis's velocity-profile check, Fig. 5.12). --particles overrides the bed particle count.
+# Dumps (LIGGGHTS text, one file per dump) and the log go to
 # --out (default /work/dem-runs/<smoke|full>-<theta>deg); a provenance.txt is written there.
 set -euo pipefail
 
@@ -25,6 +27,7 @@ dt=2.0e-6
 dump_interval=""
 psd_csv="${repo}/cases/psd/table51_10class.csv"
 out=""
+particles=""
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -36,8 +39,9 @@ while [[ $# -gt 0 ]]; do
     --dump-interval) dump_interval="$2"; shift 2 ;;
     --psd) psd_csv="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}"; exit 0 ;;
-    *) echo "run_dem.sh: unknown option '$1' (valid: --smoke --theta --flow-time --settle-time --dt --dump-interval --psd --out)" >&2; exit 2 ;;
+    --particles) particles="$2"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    *) echo "run_dem.sh: unknown option '$1' (valid: --smoke --theta --flow-time --settle-time --dt --dump-interval --psd --particles --out)" >&2; exit 2 ;;
   esac
 done
 
@@ -60,6 +64,7 @@ else
   : "${settle_time:=0.3}"; : "${flow_time:=6.0}"; : "${dump_interval:=0.05}"
   name="full"
 fi
+if [[ -n "${particles}" ]]; then nflow="${particles}"; fi
 : "${out:=/work/dem-runs/${name}-${theta}deg}"
 mkdir -p "${out}"
 out="$(cd "${out}" && pwd)"
