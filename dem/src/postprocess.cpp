@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <numeric>
 
 #include "frame_source.hpp"
@@ -238,6 +239,26 @@ PostprocessSummary postprocess(const PostprocessSettings& settings) {
       out << number(profile.height[k]) << ',' << number(profile.velocity[k]) << ','
           << number(profile.solid_fraction[k]) << ',' << number(profile.shear_rate[k]) << '\n';
   }
+  if (settings.inclination_deg) {
+    const auto rheology =
+        rheology_profile(profile, *settings.inclination_deg * std::numbers::pi / 180.0,
+                         settings.intrinsic_density, settings.gravity);
+    std::ofstream out = open_output(settings.output_directory / "rheology.csv", summary);
+    out << "z,pressure,mean_diameter,shear_rate,inertial_number\n";
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < profile.height.size(); ++k) {
+      out << number(profile.height[k]) << ',' << number(rheology.pressure[k]) << ','
+          << number(profile.mean_diameter[k]) << ',' << number(profile.shear_rate[k]) << ','
+          << number(rheology.inertial_number[k]) << '\n';
+      if (profile.height[k] >= 0.2 * summary.mean_bed_depth &&
+          profile.height[k] <= 0.8 * summary.mean_bed_depth) {
+        sum += rheology.inertial_number[k];
+        ++count;
+      }
+    }
+    summary.bulk_inertial_number = count > 0 ? sum / static_cast<double>(count) : 0.0;
+  }
   {
     std::ofstream out = open_output(settings.output_directory / "summary.csv", summary);
     auto optional = [](const std::optional<double>& t) {
@@ -254,7 +275,8 @@ PostprocessSummary postprocess(const PostprocessSettings& settings) {
         << "average_from_s," << number(summary.average_from) << '\n'
         << "average_to_s," << number(summary.average_to) << '\n'
         << "profile_frames," << profile.frames << '\n'
-        << "flow_steady_from_s," << optional(summary.flow_steady_from) << '\n';
+        << "flow_steady_from_s," << optional(summary.flow_steady_from) << '\n'
+        << "bulk_inertial_number," << number(summary.bulk_inertial_number) << '\n';
     for (const auto& [name, t] : summary.segregation_steady_from)
       out << "segregation_steady_from_s_" << name << ',' << optional(t) << '\n';
   }

@@ -6,6 +6,7 @@
 //   [--layer-set thesis|runner] [--layers name[:anchor]:bottom:top,...] [--bin M]
 //   [--profile-height M]
 //   [--length-x M --length-y M] [--average-from S] [--average-to S] [--min-steady S]
+//   [--theta DEG  (writes rheology.csv)]
 // --layer-set thesis: three 4 mm layers stacked from the base (default); runner: the continuum
 // runner's bottom / middle (centred at h/2) / top (below the surface) layers. --layers gives
 // them explicitly, offsets in m from the anchor (base, middle or surface; default base).
@@ -78,6 +79,8 @@ polyseg::dem::PostprocessSettings parse(int argc, char** argv) {
       s.average_from = to_number(option, value);
     else if (option == "--average-to")
       s.average_to = to_number(option, value);
+    else if (option == "--theta")
+      s.inclination_deg = to_number(option, value);
     else if (option == "--min-steady")
       s.min_steady_duration = to_number(option, value);
     else if (option == "--base-types") {
@@ -109,7 +112,7 @@ polyseg::dem::PostprocessSettings parse(int argc, char** argv) {
           "' (valid: --input --psd --dt --out --csv-interval --first-time --base-types "
           "--base-height --nodes --inversion --layer-set --layers --bin --profile-height "
           "--length-x "
-          "--length-y --average-from --average-to --min-steady)");
+          "--length-y --average-from --average-to --min-steady --theta)");
     }
   }
   return s;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "polyseg/dem/errors.hpp"
@@ -79,6 +80,7 @@ PostprocessSettings synthetic_case(const std::filesystem::path& dir) {
   settings.average_from = 0.0;
   settings.average_to = 0.1;
   settings.min_steady_duration = 0.0;
+  settings.inclination_deg = 30.0;
   settings.output_directory = dir / "out";
   return settings;
 }
@@ -154,6 +156,28 @@ TEST(Postprocess, SyntheticBedGivesKnownLayersProfilesAndSummary) {
     momentum += v * 0.1 * (k + 1);
   }
   EXPECT_NEAR(std::stod(series[0].at("mean_ux_m_s")), momentum / volume, 1e-8);
+
+  // Rheology: lattice layer k carries 24 spheres; p from the solid above, I = 200 d / sqrt(p/rho).
+  const auto rheology = read_csv(settings.output_directory / "rheology.csv");
+  ASSERT_EQ(rheology.size(), 16u);
+  double above = 0.0;
+  for (int k = kLayers - 1; k >= 0; --k) {
+    const double v =
+        large_count(k) * std::pow(kLarge, 3) + (24 - large_count(k)) * std::pow(kSmall, 3);
+    const double phi = std::numbers::pi / 6.0 * v / (24 * std::pow(kPitch, 3));
+    const double p =
+        2000.0 * 9.81 * std::cos(std::numbers::pi / 6.0) * (above + 0.5 * phi * kPitch);
+    above += phi * kPitch;
+    EXPECT_NEAR(std::stod(rheology[k].at("pressure")), p, 1e-8 * p) << k;
+    const double mean_d =
+        (large_count(k) * std::pow(kLarge, 4) + (24 - large_count(k)) * std::pow(kSmall, 4)) / v;
+    EXPECT_NEAR(std::stod(rheology[k].at("mean_diameter")), mean_d, 1e-12) << k;
+    if (k > 0 && k < kLayers - 1) {
+      EXPECT_NEAR(std::stod(rheology[k].at("inertial_number")),
+                  200.0 * mean_d / std::sqrt(p / 2000.0), 1e-6)
+          << k;
+    }
+  }
 
   const auto rows = read_csv(settings.output_directory / "summary.csv");
   std::map<std::string, std::string> values;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <vector>
 
@@ -87,6 +88,33 @@ TEST(SteadyState, FluctuationsAroundAConstantAreSteady) {
   const auto steady = steady_state_time(t, v, 0.01, 1.0);
   ASSERT_TRUE(steady.has_value());
   EXPECT_NEAR(*steady, 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace polyseg::dem
+
+namespace polyseg::dem {
+namespace {
+
+TEST(RheologyProfile, PressureFromTheWeightAboveAndInertialNumber) {
+  const double d = 1e-3, rho = 2000.0, g = 9.81, theta = std::numbers::pi / 6.0;
+  const double phi = std::numbers::pi / 6.0;
+  ParticleFrame frame;
+  testing::add_lattice(frame, 3, 2, 5, d, 0.0, 2, [](int k) { return 0.2 * (k + 1); });
+  ProfileAccumulator accumulator(6 * d, d, 6 * d * d);
+  accumulator.add(frame, {}, 0.0);
+  const FlowProfile profile = accumulator.result();
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(profile.mean_diameter[k], d, 1e-15);
+  EXPECT_EQ(profile.mean_diameter[5], 0.0);
+  const RheologyProfile rheology = rheology_profile(profile, theta, rho, g);
+  for (int k = 0; k < 5; ++k) {
+    const double p = rho * g * std::cos(theta) * phi * d * (4 - k + 0.5);
+    EXPECT_NEAR(rheology.pressure[k], p, 1e-9 * p) << k;
+    EXPECT_NEAR(rheology.inertial_number[k], 200.0 * d / std::sqrt(p / rho), 1e-7) << k;
+  }
+  EXPECT_EQ(rheology.pressure[5], 0.0);
+  EXPECT_EQ(rheology.inertial_number[5], 0.0);
+  EXPECT_THROW(rheology_profile(profile, theta, 0.0, g), SettingsError);
 }
 
 }  // namespace

@@ -11,6 +11,9 @@
 //   profile.csv  z,u,solid_fraction,shear_rate   time average over the steady window;
 //                z in m above the base (bin centres), u in m/s, shear rate in 1/s
 //   summary.csv  quantity,value   frames, times, steady-state times, averaging window
+//   rheology.csv z,pressure,mean_diameter,shear_rate,inertial_number   (only when
+//                inclination_deg is set; profiles.hpp: p from the weight of the solid above,
+//                I = |gamma_dot| d / sqrt(p / rho*); in steady flow mu(I) = tan(theta))
 // Times are from the start of the flow: t = timestep * time_step for dumps (the deck resets
 // the step counter at the gravity rotation); CSV frame k has t = k * csv_frame_interval.
 //
@@ -57,6 +60,10 @@ struct PostprocessSettings {
   /// Cell lengths L_x, L_y (m); needed when the input has no box (CSV).
   std::optional<double> length_x, length_y;
   std::optional<double> average_from, average_to;  ///< s, steady window for profile.csv
+  /// Chute inclination (deg) for rheology.csv; unset = no rheology.csv.
+  std::optional<double> inclination_deg;
+  double intrinsic_density = 2000.0;  ///< kg/m^3, rho* (Table 5.2)
+  double gravity = 9.81;              ///< m/s^2
 
   /// Steady-state tests (steady.hpp): flow speed within this fraction of its mean, layer M_1
   /// within this fraction of its total change; the remainder must last min_steady_duration.
@@ -74,6 +81,9 @@ struct PostprocessSummary {
   double base_height = 0.0;
   double mean_bed_depth = 0.0;  ///< over the steady window
   double average_from = 0.0, average_to = 0.0;
+  /// Mean inertial number over the middle 60 % of the bed depth (0.2 h .. 0.8 h), when
+  /// inclination_deg is set; 0 otherwise.
+  double bulk_inertial_number = 0.0;
   std::optional<double> flow_steady_from;
   std::vector<std::pair<std::string, std::optional<double>>> segregation_steady_from;
   std::vector<std::filesystem::path> written;
