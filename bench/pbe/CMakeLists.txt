@@ -1,1 +1,9 @@
-# pbe benchmarks
+# pbe benchmarks: inversion and DQMOM throughput (Google Benchmark), and the accuracy table of
+# docs/pbe.md (a plain executable).
+polyseg_add_benchmark(pbe_benchmarks SOURCES inversion_benchmark.cpp dqmom_benchmark.cpp
+                      LIBRARIES PolySeg::pbe benchmark::benchmark_main)
+
+add_executable(pbe_accuracy_table accuracy_table.cpp)
+target_compile_options(pbe_accuracy_table PRIVATE ${POLYSEG_WARNINGS})
+target_include_directories(pbe_accuracy_table PRIVATE ${PROJECT_SOURCE_DIR}/tests/pbe)
+target_link_libraries(pbe_accuracy_table PRIVATE PolySeg::pbe)

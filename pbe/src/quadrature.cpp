@@ -48,6 +48,8 @@ double moment_ratio(std::span<const double> moments, int k) {
   return moments[k + 1] / moments[k];
 }
 
-double mean_diameter(std::span<const double> moments) { return moment_ratio(moments, 0); }
+double mean_diameter(std::span<const double> moments) {
+  return moment_ratio(moments, 0);
+}
 
 }  // namespace polyseg::pbe

@@ -1,0 +1,41 @@
+// Moment inversions per second for each method and n = 1..10 (one core).
+// Input: the exact moments of Gamma(4, 0.25) (mean 1, well conditioned up to n = 10), so every
+// n runs the full n-node path.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "polyseg/pbe/inversion.hpp"
+#include "polyseg/pbe/moments.hpp"
+
+namespace {
+
+using polyseg::pbe::InversionMethod;
+
+void invert(benchmark::State& state, InversionMethod method) {
+  const int n = static_cast<int>(state.range(0));
+  polyseg::pbe::Distribution gamma{polyseg::pbe::Distribution::Kind::gamma, 4.0, 0.25};
+  const std::vector<double> moments = polyseg::pbe::distribution_moments(gamma, 2 * n);
+  polyseg::pbe::QuadratureInverter inverter(method);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(moments.data());
+    inverter.compute(moments, n);
+    benchmark::DoNotOptimize(inverter.nodes().data());
+    benchmark::ClobberMemory();
+  }
+  if (inverter.info() != polyseg::pbe::InversionStatus::success)
+    state.SkipWithError("inversion did not succeed");
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_InvertProductDifference(benchmark::State& state) {
+  invert(state, InversionMethod::product_difference);
+}
+void BM_InvertWheeler(benchmark::State& state) {
+  invert(state, InversionMethod::wheeler);
+}
+
+BENCHMARK(BM_InvertProductDifference)->DenseRange(1, 10);
+BENCHMARK(BM_InvertWheeler)->DenseRange(1, 10);
+
+}  // namespace

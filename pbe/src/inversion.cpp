@@ -1,0 +1,149 @@
+// QuadratureInverter: moments -> n-node Gauss quadrature (see inversion.hpp).
+#include "polyseg/pbe/inversion.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "moment_space.hpp"
+
+namespace polyseg::pbe {
+
+namespace {
+
+/// The product-difference algorithm expands about eta = 0, which must not lie inside the
+/// support (a vanishing zeta_j is a breakdown). It therefore runs on moments centred on the
+/// mean minus kProductDifferenceOrigin standard deviations, or on xi = 0 when that is closer to
+/// the mean (a PSD has no mass below zero).
+constexpr double kProductDifferenceOrigin = 2.0;
+
+/// Moments beyond those that determine a boundary measure must agree with it to this
+/// relative accuracy (in the scaled coordinates), given the boundary tolerance.
+double consistency_tolerance(double boundary_tolerance) {
+  return std::sqrt(std::fmax(boundary_tolerance, 1e-16));
+}
+
+}  // namespace
+
+QuadratureInverter::QuadratureInverter(InversionMethod method, double boundary_tolerance)
+    : method_(method), boundary_tolerance_(boundary_tolerance) {}
+
+QuadratureInverter& QuadratureInverter::compute(std::span<const double> moments, int nodes) {
+  requested_ = nodes;
+  nodes_.resize(0);
+  weights_.resize(0);
+  jacobi_diagonal_.resize(0);
+  jacobi_offdiagonal_.resize(0);
+  message_[0] = '\0';
+  const auto fail = [&](InversionStatus status) -> QuadratureInverter& {
+    status_ = status;
+    nodes_.resize(0);
+    weights_.resize(0);
+    jacobi_diagonal_.resize(0);
+    jacobi_offdiagonal_.resize(0);
+    return *this;
+  };
+
+  if (nodes < 1 || nodes > kMaxNodes) {
+    std::snprintf(message_, sizeof message_, "nodes = %d is out of range; allowed: 1..%d", nodes,
+                  kMaxNodes);
+    return fail(InversionStatus::invalid_input);
+  }
+  const int count = 2 * nodes;
+  if (static_cast<int>(moments.size()) < count) {
+    std::snprintf(message_, sizeof message_,
+                  "%d moments given; %d nodes need M_0..M_%d (%d moments)",
+                  static_cast<int>(moments.size()), nodes, count - 1, count);
+    return fail(InversionStatus::invalid_input);
+  }
+  for (int k = 0; k < count; ++k)
+    if (!std::isfinite(moments[k])) {
+      std::snprintf(message_, sizeof message_, "M_%d = %g is not finite; allowed: finite moments",
+                    k, moments[k]);
+      return fail(InversionStatus::invalid_input);
+    }
+  if (!(moments[0] > 0.0)) {
+    std::snprintf(message_, sizeof message_, "M_0 = %g is not positive; allowed: M_0 > 0",
+                  moments[0]);
+    return fail(InversionStatus::invalid_input);
+  }
+
+  const detail::MomentLocation location =
+      detail::locate_moments(moments, count, boundary_tolerance_);
+  double shift = location.mean;
+  if (method_ == InversionMethod::product_difference) {
+    // The origin is the mean minus a few standard deviations, but not below xi = 0 for
+    // positive data.
+    shift = location.mean - kProductDifferenceOrigin * location.spread;
+    if (location.mean > 0.0 && shift < 0.0) shift = 0.0;
+  }
+  detail::ScaledMoments scaled;
+  detail::scale_moments(moments, count, location, shift, scaled);
+
+  detail::Recurrence recurrence;
+  if (method_ == InversionMethod::wheeler)
+    detail::wheeler_recurrence(scaled, boundary_tolerance_, recurrence);
+  else
+    detail::product_difference_recurrence(scaled, boundary_tolerance_, recurrence);
+
+  const double length2 = scaled.scale * scaled.scale;
+  if (recurrence.breakdown_index >= 0) {
+    std::snprintf(message_, sizeof message_,
+                  "product-difference breaks down: zeta_%d = %.3e vanishes (the expansion point "
+                  "lies inside the support); use wheeler",
+                  recurrence.breakdown_index, recurrence.breakdown_value * scaled.scale);
+    return fail(InversionStatus::non_realizable);
+  }
+  if (recurrence.stop_index >= 0 && !(recurrence.stop_value >= -boundary_tolerance_)) {
+    std::snprintf(message_, sizeof message_, "b_%d = %.3e is not positive (moments not realizable)",
+                  recurrence.stop_index / 2, recurrence.stop_value * length2);
+    return fail(InversionStatus::non_realizable);
+  }
+
+  const int produced = recurrence.nodes;
+  std::array<double, kMaxNodes> eta_nodes;
+  std::array<double, kMaxNodes> eta_weights;
+  if (!detail::gauss_from_jacobi(recurrence.a.data(), recurrence.b.data(), produced,
+                                 eta_nodes.data(), eta_weights.data())) {
+    std::snprintf(message_, sizeof message_,
+                  "the eigensolver of the %d x %d Jacobi matrix did not converge", produced,
+                  produced);
+    return fail(InversionStatus::non_realizable);
+  }
+  InversionStatus status = InversionStatus::success;
+  if (produced < nodes) {
+    double deviation = 0.0;
+    const int inconsistent = detail::first_inconsistent_moment(
+        scaled, 2 * produced + 1, eta_nodes.data(), eta_weights.data(), produced,
+        consistency_tolerance(boundary_tolerance_), deviation);
+    if (inconsistent >= 0) {
+      std::snprintf(message_, sizeof message_,
+                    "b_%d vanishes but M_%d differs from that of the %d-node measure by %.3e "
+                    "(relative): not realizable",
+                    produced, inconsistent, produced, deviation);
+      return fail(InversionStatus::non_realizable);
+    }
+    std::snprintf(message_, sizeof message_,
+                  "boundary of moment space (b_%d = %.3e vanishes): %d nodes instead of %d",
+                  produced, recurrence.stop_value * length2, produced, nodes);
+    status = InversionStatus::reduced;
+  }
+
+  nodes_.resize(produced);
+  weights_.resize(produced);
+  jacobi_diagonal_.resize(produced);
+  jacobi_offdiagonal_.resize(produced - 1);
+  for (int a = 0; a < produced; ++a) {
+    nodes_[a] = scaled.shift + scaled.scale * eta_nodes[a];
+    weights_[a] = scaled.mass * eta_weights[a];
+    jacobi_diagonal_[a] = scaled.shift + scaled.scale * recurrence.a[a];
+    if (a > 0) jacobi_offdiagonal_[a - 1] = scaled.scale * std::sqrt(recurrence.b[a]);
+    if (!std::isfinite(nodes_[a]) || !std::isfinite(weights_[a])) {
+      std::snprintf(message_, sizeof message_, "node or weight %d overflows", a);
+      return fail(InversionStatus::non_realizable);
+    }
+  }
+  status_ = status;
+  return *this;
+}
+
+}  // namespace polyseg::pbe

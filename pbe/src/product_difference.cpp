@@ -1,0 +1,74 @@
+// Gordon's product-difference algorithm (Gordon 1968; McGraw 1997). With P(i,0) = delta_i0,
+// P(i,1) = (-1)^i eta_i and P(i,j) = P(0,j-1) P(i+1,j-2) - P(0,j-2) P(i+1,j-1), the
+// continued-fraction coefficients are zeta_j = P(0,j+1) / (P(0,j) P(0,j-1)); then
+// a_k = zeta_2k + zeta_2k+1 and b_k = zeta_2k-1 zeta_2k.
+#include <cmath>
+#include <utility>
+
+#include "moment_space.hpp"
+
+namespace polyseg::pbe::detail {
+
+void product_difference_recurrence(const ScaledMoments& moments, double tolerance,
+                                   Recurrence& out) {
+  const int count = moments.count;
+  out.nodes = 0;
+  out.b_count = 1;
+  out.b[0] = moments.eta[0];
+  out.stop_index = -1;
+  out.stop_value = 0.0;
+  out.breakdown_index = -1;
+  out.breakdown_value = 0.0;
+  if (count < 2) return;
+
+  std::array<double, kMaxMoments + 1> columns[3];
+  double* older = columns[0].data();     // P(., j-2)
+  double* previous = columns[1].data();  // P(., j-1)
+  double* current = columns[2].data();   // P(., j)
+  for (int i = 0; i <= count; ++i) older[i] = 0.0;
+  older[0] = 1.0;
+  for (int i = 0; i < count; ++i) previous[i] = (i % 2 == 0 ? 1.0 : -1.0) * moments.eta[i];
+  previous[count] = 0.0;
+
+  // p0[j] = P(0, j); zeta[j] for j = 0..count-1.
+  std::array<double, kMaxMoments + 1> p0;
+  std::array<double, kMaxMoments> zeta;
+  zeta[0] = 0.0;
+  p0[0] = 1.0;
+  p0[1] = previous[0];
+  for (int j = 2; j <= count; ++j) {
+    for (int i = 0; i <= count - j; ++i)
+      current[i] = previous[0] * older[i + 1] - older[0] * previous[i + 1];
+    p0[j] = current[0];
+    const int index = j - 1;  // zeta_index is now available
+    zeta[index] = p0[j] / (p0[j - 1] * p0[j - 2]);
+    if (index % 2 == 1) {
+      const int k = (index - 1) / 2;
+      out.a[k] = zeta[index - 1] + zeta[index];
+      out.nodes = k + 1;
+    } else {
+      const int k = index / 2;
+      // b_k = zeta_2k-1 zeta_2k = P(0,2k+1) / (P(0,2k-1)^2 P(0,2k-2)): no division by
+      // P(0,2k), which vanishes when zeta_2k-1 does.
+      const double b = p0[j] / (p0[j - 2] * p0[j - 2] * p0[j - 3]);
+      out.b[k] = b;
+      out.b_count = k + 1;
+      if (!(b > tolerance)) {
+        out.stop_index = index;
+        out.stop_value = b;
+        out.nodes = k;
+        return;
+      }
+      if (!(std::abs(zeta[index - 1]) > kProductDifferenceBreakdown) && index + 1 < count) {
+        out.breakdown_index = index - 1;
+        out.breakdown_value = zeta[index - 1];
+        out.nodes = k;
+        return;
+      }
+    }
+    std::swap(older, previous);
+    std::swap(previous, current);
+  }
+}
+
+}  // namespace polyseg::pbe::detail
