@@ -84,10 +84,12 @@ LayerState analyse_layer(const std::string& name, std::span<const double> diamet
   inverter.compute(state.moments, nodes);
   state.status = inverter.info();
   const int produced = inverter.size();
+  // Missing nodes repeat the largest one, as the continuum runner's layers.csv does.
+  const double fallback = produced > 0 ? inverter.nodes()[produced - 1] : state.moments[1];
   for (int a = 0; a < nodes; ++a) {
     const bool present = a < produced;
     state.weights[a] = present ? inverter.weights()[a] : 0.0;
-    state.nodes[a] = present ? inverter.nodes()[a] : state.moments[1];
+    state.nodes[a] = present ? inverter.nodes()[a] : fallback;
     state.weighted_nodes[a] = state.weights[a] * state.nodes[a];
   }
   return state;

@@ -13,8 +13,8 @@
 // particle sample (pbe::moments_from_samples, each particle weighted by its volume), and the
 // n-node quadrature comes from inverting them with pbe::QuadratureInverter (product-
 // difference by default, as the thesis). If the inversion gives fewer than n nodes (a layer
-// holding a single class), the missing nodes get phi = 0, xi = M_1, sigma = 0; an empty layer
-// has particles = 0 and no moments.
+// holding a single class), the missing nodes get phi = 0, sigma = 0 and repeat the largest
+// node (as the continuum runner's layers.csv); an empty layer has particles = 0 and no moments.
 #include <span>
 #include <string>
 #include <vector>
