@@ -14,6 +14,8 @@ namespace polyseg::integrators::detail {
 
 namespace {
 
+constexpr int kFixedStepNewtonIterations = 10;
+
 class ArkIntegrator final : public ArkodeBase {
  public:
   ArkIntegrator(std::string name, const IntegratorSettings& settings, OdeSystem system,
@@ -60,6 +62,11 @@ class ArkIntegrator final : public ArkodeBase {
         check_flag(ARKStepSetMaxStep(memory, settings_.max_step), "ARKStepSetMaxStep");
     } else {
       check_flag(ARKStepSetFixedStep(memory, settings_.fixed_step), "ARKStepSetFixedStep");
+      // A fixed-step method cannot retry a smaller step, so Newton gets more iterations than
+      // ARKODE's default 3 before a convergence failure ends the run.
+      if (fi != nullptr)
+        check_flag(ARKStepSetMaxNonlinIters(memory, kFixedStepNewtonIterations),
+                   "ARKStepSetMaxNonlinIters");
     }
     return memory;
   }

@@ -1,0 +1,145 @@
+// DQMOM sources in transport: a stratified start (a fine PSD over a coarse one, smooth
+// transition) has spatially varying nodes, so diffusion generates sources. They satisfy
+// Eq. 5.20 in every cell with chi recomputed here from the documented discretisation, and
+// M0, M1 stay conserved while the sources act.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers.hpp"
+
+namespace polyseg::transport {
+namespace {
+
+constexpr double kH = 0.015, kD = 1.2e-5;
+
+std::unique_ptr<TransportOperator> stratified_operator(int nodes, bool sources) {
+  testing::OperatorSpec spec;
+  spec.nz = 40;
+  spec.lz = kH;
+  spec.nodes = nodes;
+  spec.scheme = "limited";
+  spec.segregation = "marks";
+  spec.segregation_parameters = {{"c", 6e4}};
+  spec.diffusivity = "constant";
+  spec.diffusivity_parameters = {{"D", kD}};
+  spec.constants.inclination = 0.5236;
+  spec.dqmom_sources = sources;
+  return testing::make_operator(spec);
+}
+
+/// Coarse nodes (1.6, 2.4 mm for n = 2) below mid-depth, fine ones (0.8, 1.2 mm) above,
+/// blended over a tanh transition of width 1.5 mm; equal weights.
+std::vector<double> stratified_state(const TransportOperator& op) {
+  const int n = op.nodes();
+  std::vector<double> y(op.layout().state_size(op.grid().cells()));
+  for (int j = 0; j < op.grid().nz(); ++j) {
+    const double z = op.grid().z_centre(j);
+    const double fine_share = 0.5 * (1.0 + std::tanh((z - 0.5 * kH) / 1.5e-3));
+    for (int a = 0; a < n; ++a) {
+      const double spread = n == 1 ? 1.0 : 0.6 + 0.8 * a / (n - 1);
+      const double xi = (fine_share * 1.0e-3 + (1.0 - fine_share) * 2.0e-3) * spread;
+      testing::phi_of(y, op, j, a) = 1.0 / n;
+      testing::sigma_of(y, op, j, a) = xi / n;
+    }
+  }
+  return y;
+}
+
+std::vector<double> shear_profile(int nz) {
+  std::vector<double> shear;
+  for (int j = 0; j < nz; ++j) shear.push_back(385.0 * std::sqrt(1.0 - (j + 0.5) / nz));
+  return shear;
+}
+
+class Stratified : public ::testing::TestWithParam<int> {};
+
+TEST_P(Stratified, SourcesAreActiveAndSatisfyEquation520InEveryCell) {
+  const int n = GetParam();
+  auto dqmom = stratified_operator(n, true);
+  auto classes = stratified_operator(n, false);
+  const std::vector<double> y = stratified_state(*dqmom);
+  const std::vector<double> shear = shear_profile(40);
+  const FlowFields flow{{}, {}, shear, {}};
+  std::vector<double> with_sources(y.size(), 0.0), without(y.size(), 0.0);
+  dqmom->add_diffusion_and_sources(y, flow, with_sources);
+  classes->add_diffusion_and_sources(y, flow, without);
+  const SourceStats stats = dqmom->last_source_stats();
+  EXPECT_EQ(stats.cells_solved + stats.cells_merged, 40);
+  EXPECT_GT(stats.max_abs_c_phi, 0.0);
+  EXPECT_EQ(stats.cells_singular + stats.cells_invalid, 0);
+
+  const double dz = kH / 40;
+  for (int j = 0; j < 40; ++j) {
+    std::vector<double> xi(n), chi(n), c_phi(n), c_sigma(n);
+    for (int a = 0; a < n; ++a) {
+      const double phi = testing::phi_of(y, *dqmom, j, a);
+      xi[a] = testing::sigma_of(y, *dqmom, j, a) / phi;
+      c_phi[a] =
+          testing::phi_of(with_sources, *dqmom, j, a) - testing::phi_of(without, *dqmom, j, a);
+      c_sigma[a] =
+          testing::sigma_of(with_sources, *dqmom, j, a) - testing::sigma_of(without, *dqmom, j, a);
+    }
+    // chi_a = phi_a * 1/2 sum over the cell's interior faces of D (jump of xi_a / dz)^2.
+    for (int a = 0; a < n; ++a) {
+      double sum = 0.0;
+      for (int nb : {j - 1, j + 1}) {
+        if (nb < 0 || nb >= 40) continue;
+        const double jump =
+            testing::sigma_of(y, *dqmom, nb, a) / testing::phi_of(y, *dqmom, nb, a) - xi[a];
+        sum += kD * jump * jump / (dz * dz);
+      }
+      chi[a] = testing::phi_of(y, *dqmom, j, a) * 0.5 * sum;
+    }
+    for (int k = 0; k < 2 * n; ++k) {
+      double lhs = 0.0, rhs = 0.0, scale = 0.0;
+      for (int a = 0; a < n; ++a) {
+        const double t1 = (1 - k) * std::pow(xi[a], k) * c_phi[a];
+        const double t2 = k * std::pow(xi[a], k - 1) * c_sigma[a];
+        const double t3 = k * (k - 1) * chi[a] * std::pow(xi[a], k - 2);
+        lhs += t1 + t2;
+        rhs += t3;
+        scale += std::abs(t1) + std::abs(t2) + std::abs(t3);
+      }
+      EXPECT_LE(std::abs(lhs - rhs), 1e-9 * scale) << "cell " << j << " row k = " << k;
+    }
+    // Rows 0 and 1: the sources create no volume and no M1.
+    double sum_phi = 0.0, sum_sigma = 0.0, size_phi = 0.0, size_sigma = 0.0;
+    for (int a = 0; a < n; ++a) {
+      sum_phi += c_phi[a];
+      sum_sigma += c_sigma[a];
+      size_phi += std::abs(c_phi[a]);
+      size_sigma += std::abs(c_sigma[a]);
+    }
+    EXPECT_LE(std::abs(sum_phi), 1e-12 * size_phi) << "cell " << j;
+    EXPECT_LE(std::abs(sum_sigma), 1e-12 * size_sigma) << "cell " << j;
+  }
+}
+
+TEST_P(Stratified, TotalM0AndM1AreConservedWhileSourcesAct) {
+  const int n = GetParam();
+  auto op = stratified_operator(n, true);
+  std::vector<double> y = stratified_state(*op);
+  const std::vector<double> shear = shear_profile(40);
+  const FlowFields flow{{}, {}, shear, {}};
+  const auto before = testing::total_moments(*op, y, 4);
+  integrators::IntegratorSettings settings;
+  settings.method = "imex";
+  settings.relative_tolerance = 1e-7;
+  settings.absolute_tolerance = 1e-12;
+  testing::integrate(*op, flow, y, 0.5, settings);
+  const SourceStats stats = op->last_source_stats();
+  EXPECT_GT(stats.cells_solved + stats.cells_merged, 0);
+  const auto after = testing::total_moments(*op, y, 4);
+  EXPECT_NEAR(after[0], before[0], 1e-12 * before[0]);
+  EXPECT_NEAR(after[1], before[1], 1e-12 * before[1]);
+  std::cout << "[ measured ] stratified n = " << n << ": relative drift M2 "
+            << (after[2] - before[2]) / before[2] << ", M3 " << (after[3] - before[3]) / before[3]
+            << "; local M0 deviation " << op->max_local_m0_deviation(y) << '\n';
+}
+
+INSTANTIATE_TEST_SUITE_P(Nodes, Stratified, ::testing::Values(2, 3),
+                         [](const auto& info) { return "n" + std::to_string(info.param); });
+
+}  // namespace
+}  // namespace polyseg::transport

@@ -1,0 +1,73 @@
+#pragma once
+// Parameters of a closure: a name -> value map the caller fills (e.g. from a TOML block),
+// read by the closure itself.
+//
+// A factory names the owner ("segregation velocity 'marks'") before the closure reads its
+// keys; every message names the owner and the key. Required keys must be present and
+// finite; optional keys record the default they took; after construction the factory calls
+// check_all_used(), so a misspelt key is an error listing the keys the closure accepts.
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace polyseg::transport {
+
+class ClosureParameters {
+ public:
+  struct Resolved {
+    double value = 0.0;
+    bool defaulted = false;
+  };
+
+  ClosureParameters() = default;
+  ClosureParameters(std::initializer_list<std::pair<const std::string, double>> values);
+
+  void set(const std::string& key, double value);
+  bool contains(const std::string& key) const { return values_.count(key) > 0; }
+  const std::map<std::string, double>& values() const { return values_; }
+
+  /// Value of a required key; throws std::invalid_argument naming the owner, the key and
+  /// `unit_doc` (e.g. "drag coefficient c [s^-2]") when missing or not finite.
+  double required(const std::string& key, const std::string& unit_doc) const;
+  /// Value of an optional key or `default_value` (recorded as defaulted).
+  double optional(const std::string& key, double default_value) const;
+  /// Throws std::invalid_argument naming owner and key unless value > 0 (or >= 0).
+  void require_positive(const std::string& key, double value) const;
+  void require_non_negative(const std::string& key, double value) const;
+
+  /// Set by the factory before construction, used in messages.
+  void set_owner(std::string owner) { owner_ = std::move(owner); }
+  const std::string& owner() const { return owner_; }
+  /// Keys given but never read.
+  std::vector<std::string> unused() const;
+  /// Throws std::invalid_argument listing the unused keys and the `accepted` ones.
+  void check_all_used(const std::vector<std::string>& accepted) const;
+  /// Every key a closure read, with the value used and whether it was the default.
+  const std::map<std::string, Resolved>& resolved() const { return resolved_; }
+
+ private:
+  std::string owner_ = "closure";
+  std::map<std::string, double> values_;
+  mutable std::map<std::string, Resolved> resolved_;
+};
+
+/// Metadata of one parameter of a closure (lives in the closure's own file).
+struct ParameterInfo {
+  std::string name;
+  std::string unit;
+  std::string description;
+  bool required = true;
+  double default_value = 0.0;  ///< when not required
+};
+
+/// Metadata of a closure: its registered name, the thesis equation, its parameters.
+struct ClosureInfo {
+  std::string name;
+  std::string description;
+  std::vector<ParameterInfo> parameters;
+
+  std::vector<std::string> parameter_names() const;
+};
+
+}  // namespace polyseg::transport

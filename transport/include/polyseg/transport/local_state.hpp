@@ -1,0 +1,29 @@
+#pragma once
+// The local state a closure sees: everything at one cell centre or one face.
+//
+// Contract for closures: they receive this struct and a parameter set, nothing else (no
+// globals, no look-up of fields by name). Weights and nodes are the local quadrature
+// (thesis Eq. 5.14); moments M_k = sum_a phi_a xi_a^k (Eq. 5.19) are precomputed for
+// k = 0..3, and mean_diameter = M1/M0 (Eq. 2.50), 0 when M0 <= 0 or M1 <= 0 (a closure
+// must then return zero rather than divide by it). A node whose weight is below the
+// operator's min_weight has no defined size: its node entry holds the local mean diameter.
+#include <span>
+
+namespace polyseg::transport {
+
+struct LocalState {
+  int nodes = 0;
+  std::span<const double> weights;         ///< phi_a [-] (void-free volume fractions)
+  std::span<const double> node_sizes;      ///< xi_a [m]
+  double moments[4] = {0, 0, 0, 0};        ///< M_0..M_3
+  double mean_diameter = 0.0;              ///< M1/M0 [m]
+  double shear_rate = 0.0;                 ///< |gamma_dot| [1/s]
+  double pressure = 0.0;                   ///< [Pa]
+  double gravity = 0.0;                    ///< g [m/s^2]
+  double inclination = 0.0;                ///< theta [rad]
+  double intrinsic_density = 0.0;          ///< rho* [kg/m^3]
+  std::span<const double> node_densities;  ///< per node [kg/m^3] (empty: all rho*)
+  double solid_fraction = 0.0;             ///< nu [-]
+};
+
+}  // namespace polyseg::transport

@@ -1,0 +1,56 @@
+#pragma once
+// How the transport operator sees the state vector and the flow it is given.
+//
+// StateLayout: the transported unknowns of cell c are phi_a = y[c*cell_stride + offset_phi
+// + a] and sigma_a = phi_a xi_a = y[c*cell_stride + offset_sigma + a], a = 0..n-1, so a
+// caller may interleave other per-cell unknowns (e.g. a momentum unknown). The default
+// packs [phi_0..phi_n-1, sigma_0..sigma_n-1] per cell.
+//
+// FlowFields: per-cell values (size = grid cells, or empty = zero everywhere) of the bulk
+// velocity components v_x, v_z [m/s] at cell centres, the shear rate [1/s] and the pressure
+// [Pa]. The operator never computes rheology: the caller supplies these each call.
+//
+// PhysicalConstants: gravity g [m/s^2], inclination theta [rad] of the bed to the
+// horizontal, intrinsic particle density rho* [kg/m^3] (optionally per node), solid volume
+// fraction nu [-].
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace polyseg::transport {
+
+struct StateLayout {
+  std::size_t cell_stride = 0;
+  std::size_t offset_phi = 0;
+  std::size_t offset_sigma = 0;
+
+  /// [phi_0..phi_n-1, sigma_0..sigma_n-1] per cell.
+  static StateLayout packed(int nodes);
+  /// Throws std::invalid_argument unless the phi and sigma blocks of n nodes fit in the
+  /// stride without overlapping.
+  void validate(int nodes) const;
+  /// Smallest state size holding `cells` cells.
+  std::size_t state_size(std::size_t cells) const { return cells * cell_stride; }
+};
+
+struct FlowFields {
+  std::span<const double> velocity_x;
+  std::span<const double> velocity_z;
+  std::span<const double> shear_rate;
+  std::span<const double> pressure;
+};
+
+struct PhysicalConstants {
+  double gravity = 9.81;
+  double inclination = 0.0;
+  double intrinsic_density = 2500.0;
+  double solid_fraction = 0.63;
+  /// Per-node intrinsic densities (empty: every node has intrinsic_density).
+  std::vector<double> node_densities;
+
+  /// Throws std::invalid_argument naming the field unless g >= 0, |theta| < pi/2,
+  /// densities > 0, 0 < nu <= 1, and node_densities is empty or has n entries.
+  void validate(int nodes) const;
+};
+
+}  // namespace polyseg::transport

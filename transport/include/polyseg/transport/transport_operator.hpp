@@ -1,0 +1,157 @@
+#pragma once
+// Finite-volume transport of DQMOM weights and weighted nodes (thesis Eqs. 5.17, 5.18):
+//   d phi_a/dt   + div(phi_a (v_b + v_s,a))   - div(D grad phi_a)   = c^phi_a
+//   d sigma_a/dt + div(sigma_a (v_b + v_s,a)) - div(D grad sigma_a) = c^sigma_a
+// on a Grid (x periodic, no flux through the base z = 0 and the surface z = lz), with the
+// sources of Eq. 5.20 from pbe::DqmomSolver.
+//
+// Semantics: add_* ACCUMULATE into ydot (ydot += ...), so a caller sums operators. The
+// split follows stiffness: add_advection is the explicit part (bulk + segregation
+// velocity), add_diffusion_and_sources the implicit part (diffusion + the sources it
+// generates). Neither allocates; the operator keeps mutable scratch and is meant for one
+// thread. Flow fields are per cell (see state.hpp).
+//
+// Discretisation (uniform cells, face f between cells L and R, h = dx or dz):
+//  - Nodes: xi_a = sigma_a/phi_a where phi_a > min_weight, else the cell's M1/M0.
+//  - Advective flux of node a: w = v_b,f + v_s,a,f with v_b,f the mean of the two cell
+//    values and v_s,a,f the closure evaluated on the FACE state (mean of phi and of sigma of
+//    L and R, shear rate and pressure averaged). On that face state sum_a phi_a v_s,a = 0
+//    for Marks, but the fluxes use the upwind phi_a of each node, so the local M0 is not
+//    kept (max_local_m0_deviation() reports it); totals are conserved exactly.
+//    Upwind-side reconstruction (AdvectionScheme) of phi_a and xi_a: F_phi = w phi_f,
+//    F_sigma = w phi_f xi_f. An undefined upwind node (phi_a <= min_weight, or negative)
+//    is fluxed first order as w phi_a, w sigma_a. Walls: zero flux. nx = 1: no x faces.
+//  - Diffusion: F = -D_f (q_R - q_L)/h for phi_a and sigma_a, D_f = (D_L + D_R)/2 with D
+//    from the Diffusivity on each cell's state; walls: zero flux.
+//  - Sources (dqmom_sources = true, D not identically zero): per cell
+//      chi_a = phi_a * 1/2 sum_faces D_f (xi_a,nb - xi_a)^2 / h_f^2,
+//    the mean over the cell's faces of D |face gradient of xi_a|^2 (wall faces contribute 0,
+//    consistent with the zero diffusive flux there), second-order accurate for
+//    D phi_a |grad xi_a|^2 (Eq. 5.22). A face term needs phi_a > min_weight on both sides.
+//    psi_a (Eq. 5.24) is not needed: sigma, not xi, is transported. Fast path: a cell whose
+//    chi_a are all zero (nodes equal to the neighbours' nodes, e.g. a well-mixed state; node
+//    jumps within 4 ulp count as equal, being round-off of sigma/phi) has exactly zero
+//    sources and no solve. Rows k = 0, 1 of Eq. 5.20 give sum_a c^phi_a =
+//    sum_a c^sigma_a = 0, so M0 and M1 stay conserved.
+//  - Class mode (dqmom_sources = false): n fixed classes, no sources. sigma_a is still
+//    transported (uniform layout) and stays xi_a phi_a to round-off when the classes start
+//    with uniform sizes, because every flux of sigma_a is xi_a times that of phi_a.
+//
+// Step bound: max_stable_explicit_step() = cfl / max_(cell,node) sum_out(|w|/h) over the
+// cell's outgoing faces: forward Euler (and SSP methods) keep phi_a >= 0 and the nodes
+// within their neighbours' range below it; cfl = 1 (upwind) or 1/4 (limited schemes: node
+// bounds need phi_f w dt/h summed <= phi/2 and phi_f <= 2 phi).
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "polyseg/pbe/dqmom.hpp"
+#include "polyseg/transport/advection_scheme.hpp"
+#include "polyseg/transport/diffusivity.hpp"
+#include "polyseg/transport/grid.hpp"
+#include "polyseg/transport/segregation_velocity.hpp"
+#include "polyseg/transport/state.hpp"
+
+namespace polyseg::transport {
+
+/// Outcome of the last add_diffusion_and_sources() call's per-cell DQMOM solves.
+struct SourceStats {
+  long cells_skipped = 0;   ///< all chi_a = 0: sources exactly zero, no solve
+  long cells_solved = 0;    ///< DqmomStatus::solved
+  long cells_merged = 0;    ///< DqmomStatus::merged (near-equal nodes clustered)
+  long cells_singular = 0;  ///< DqmomStatus::singular: sources set to zero
+  long cells_invalid = 0;   ///< DqmomStatus::invalid_input: sources set to zero
+  double max_abs_c_phi = 0.0;
+  double max_abs_c_sigma = 0.0;
+  double max_condition = 0.0;
+};
+
+/// Changes made by TransportOperator::clip().
+struct ClipReport {
+  long weights_clipped = 0;          ///< phi_a < 0 set to 0 (with sigma_a = 0)
+  double max_negative_weight = 0.0;  ///< largest |phi_a| among them
+  long nodes_clipped = 0;            ///< xi_a outside [xi_min, xi_max] projected onto it
+  double max_node_excess = 0.0;      ///< largest distance of such a node from the range [m]
+};
+
+/// Half-bandwidths of an operator's Jacobian in state-vector indices.
+struct Bandwidth {
+  int lower = 0;
+  int upper = 0;
+};
+
+class TransportOperator {
+ public:
+  /// Throws std::invalid_argument unless 1 <= nodes <= pbe::kMaxNodes, the layout fits, the
+  /// plug-ins are non-null and the constants are valid.
+  TransportOperator(const Grid& grid, int nodes, StateLayout layout,
+                    std::unique_ptr<AdvectionScheme> scheme,
+                    std::unique_ptr<SegregationVelocity> segregation,
+                    std::unique_ptr<Diffusivity> diffusivity, PhysicalConstants constants,
+                    bool dqmom_sources, double min_weight = 1e-12);
+
+  /// ydot += -div(advective fluxes) for phi and sigma.
+  void add_advection(std::span<const double> y, const FlowFields& flow,
+                     std::span<double> ydot) const;
+  /// ydot += div(D grad) + DQMOM sources. No-op when the diffusivity is "none".
+  void add_diffusion_and_sources(std::span<const double> y, const FlowFields& flow,
+                                 std::span<double> ydot) const;
+
+  /// out[c*count + k] = M_k = sum_a phi_a xi_a^k of cell c, k = 0..count-1.
+  void cell_moments(std::span<const double> y, int count, std::span<double> out) const;
+  /// max over cells |M0 - reference| (the local volume-fraction drift, see above).
+  double max_local_m0_deviation(std::span<const double> y, double reference = 1.0) const;
+  SourceStats last_source_stats() const { return source_stats_; }
+  /// Forward-Euler step bound of add_advection (see above); +inf without motion.
+  double max_stable_explicit_step(std::span<const double> y, const FlowFields& flow) const;
+  /// Forward-Euler positivity bound of the diffusion part alone: 1 / max_c sum_f D_f/h_f^2.
+  double max_stable_diffusion_step(std::span<const double> y, const FlowFields& flow) const;
+  /// Projects phi_a < 0 to 0 (sigma_a = 0 there) and nodes outside [xi_min, xi_max] onto
+  /// the range (sigma_a = phi_a xi), and reports what it changed.
+  ClipReport clip(std::span<double> y, double xi_min, double xi_max) const;
+
+  /// Jacobian bands (nx = 1: the z stencil; nx > 1 the periodic x coupling spans the state).
+  Bandwidth advection_bandwidth() const;
+  Bandwidth diffusion_bandwidth() const;
+
+  const Grid& grid() const { return grid_; }
+  int nodes() const { return nodes_; }
+  const StateLayout& layout() const { return layout_; }
+  bool dqmom_sources() const { return dqmom_sources_; }
+  bool has_diffusion() const { return !diffusivity_->identically_zero(); }
+  const AdvectionScheme& scheme() const { return *scheme_; }
+  const SegregationVelocity& segregation() const { return *segregation_; }
+  const Diffusivity& diffusivity() const { return *diffusivity_; }
+  const PhysicalConstants& constants() const { return constants_; }
+
+ private:
+  struct Face;
+  void check_sizes(std::span<const double> y, const FlowFields& flow, std::span<const double> ydot,
+                   const char* caller) const;
+  void compute_nodes(std::span<const double> y) const;
+  void fill_state(LocalState& state, const double* phi, const double* xi, double shear,
+                  double pressure) const;
+  void face_velocities(std::span<const double> y, const FlowFields& flow, std::size_t left,
+                       std::size_t right, bool z_face, double bulk, double* velocity) const;
+  void compute_cell_diffusivity(std::span<const double> y, const FlowFields& flow) const;
+
+  Grid grid_;
+  int nodes_;
+  StateLayout layout_;
+  std::unique_ptr<AdvectionScheme> scheme_;
+  std::unique_ptr<SegregationVelocity> segregation_;
+  std::unique_ptr<Diffusivity> diffusivity_;
+  PhysicalConstants constants_;
+  bool dqmom_sources_;
+  double min_weight_;
+
+  // Scratch (sized once): nodes per cell, validity, diffusivity, chi.
+  mutable std::vector<double> xi_;
+  mutable std::vector<unsigned char> valid_;
+  mutable std::vector<double> cell_diffusivity_;
+  mutable std::vector<double> chi_;
+  mutable pbe::DqmomSolver solver_;
+  mutable SourceStats source_stats_;
+};
+
+}  // namespace polyseg::transport

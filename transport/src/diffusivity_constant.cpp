@@ -1,0 +1,36 @@
+// Diffusivity "constant": D uniform, as the thesis assumes in chapter 5 (D = 1.2e-5 m^2/s
+// for the periodic chute).
+#include "plugins.hpp"
+
+namespace polyseg::transport::detail {
+
+namespace {
+
+class ConstantDiffusivity final : public Diffusivity {
+ public:
+  explicit ConstantDiffusivity(const ClosureParameters& parameters)
+      : value_(parameters.required("D", "diffusivity D [m^2/s]")) {
+    parameters.require_non_negative("D", value_);
+  }
+  const ClosureInfo& info() const override { return constant_diffusivity_info(); }
+  double compute(const LocalState&) const override { return value_; }
+  bool identically_zero() const override { return value_ == 0.0; }
+
+ private:
+  double value_;
+};
+
+}  // namespace
+
+const ClosureInfo& constant_diffusivity_info() {
+  static const ClosureInfo info{"constant",
+                                "uniform diffusivity D (thesis section 5.2.2)",
+                                {{"D", "m^2/s", "diffusivity", true, 0.0}}};
+  return info;
+}
+
+std::unique_ptr<Diffusivity> make_constant_diffusivity(const ClosureParameters& parameters) {
+  return std::make_unique<ConstantDiffusivity>(parameters);
+}
+
+}  // namespace polyseg::transport::detail

@@ -1,0 +1,26 @@
+// Diffusivity "none": D = 0. The operator then skips diffusion and DQMOM sources entirely.
+#include "plugins.hpp"
+
+namespace polyseg::transport::detail {
+
+namespace {
+
+class NoDiffusivity final : public Diffusivity {
+ public:
+  const ClosureInfo& info() const override { return no_diffusivity_info(); }
+  double compute(const LocalState&) const override { return 0.0; }
+  bool identically_zero() const override { return true; }
+};
+
+}  // namespace
+
+const ClosureInfo& no_diffusivity_info() {
+  static const ClosureInfo info{"none", "no diffusion (D = 0): no remixing, no DQMOM sources", {}};
+  return info;
+}
+
+std::unique_ptr<Diffusivity> make_no_diffusivity(const ClosureParameters&) {
+  return std::make_unique<NoDiffusivity>();
+}
+
+}  // namespace polyseg::transport::detail

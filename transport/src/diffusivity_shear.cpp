@@ -1,0 +1,43 @@
+// Diffusivity "shear": D = b |gamma_dot| d^2 with the moment-averaged diameter d = M1/M0, the
+// form of thesis Eq. 6.9 with the local mean size of the polydisperse mixture.
+#include <cmath>
+
+#include "plugins.hpp"
+
+namespace polyseg::transport::detail {
+
+namespace {
+
+class ShearDiffusivity final : public Diffusivity {
+ public:
+  explicit ShearDiffusivity(const ClosureParameters& parameters)
+      : coefficient_(parameters.required("b", "dimensionless diffusion coefficient b [-]")) {
+    parameters.require_non_negative("b", coefficient_);
+  }
+  const ClosureInfo& info() const override { return shear_diffusivity_info(); }
+  double compute(const LocalState& state) const override {
+    const double d = state.mean_diameter > 0.0 ? state.mean_diameter : 0.0;
+    return coefficient_ * std::abs(state.shear_rate) * d * d;
+  }
+  bool identically_zero() const override { return coefficient_ == 0.0; }
+
+ private:
+  double coefficient_;
+};
+
+}  // namespace
+
+const ClosureInfo& shear_diffusivity_info() {
+  static const ClosureInfo info{
+      "shear",
+      "shear-rate diffusivity D = b |gamma_dot| (M1/M0)^2 (thesis Eq. 6.9 with the "
+      "moment-averaged diameter)",
+      {{"b", "-", "dimensionless diffusion coefficient", true, 0.0}}};
+  return info;
+}
+
+std::unique_ptr<Diffusivity> make_shear_diffusivity(const ClosureParameters& parameters) {
+  return std::make_unique<ShearDiffusivity>(parameters);
+}
+
+}  // namespace polyseg::transport::detail

@@ -1,0 +1,30 @@
+// Advection scheme "limited-minmod": MUSCL with the minmod limiter (the most diffusive TVD
+// second-order limiter); same step bounds as "limited".
+#include <algorithm>
+#include <cmath>
+
+#include "plugins.hpp"
+
+namespace polyseg::transport::detail {
+
+namespace {
+
+class Minmod final : public AdvectionScheme {
+ public:
+  const SchemeInfo& info() const override {
+    static const SchemeInfo info{"limited-minmod", "MUSCL, minmod limiter (second order)", 2, 0.25};
+    return info;
+  }
+  double slope(double backward, double forward) const override {
+    if (backward * forward <= 0.0) return 0.0;
+    return std::copysign(std::min(std::abs(backward), std::abs(forward)), backward);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<AdvectionScheme> make_minmod_scheme() {
+  return std::make_unique<Minmod>();
+}
+
+}  // namespace polyseg::transport::detail

@@ -1,0 +1,73 @@
+// Segregation velocity "marks": Marks et al. as written in thesis Eqs. 5.10-5.12,
+//   v_s,z,a = gamma_dot g cos(theta) / c (f_c - 1),
+//   v_s,x,a = x_factor gamma_dot g sin(theta) / c (f_c - 1),
+//   f_c = xi_a / (M1/M0).
+// Dividing by the volume-weighted mean M1/M0 (Eq. 5.12 with M0 = 1) makes
+// sum_a phi_a v_s,a = q (M1/(M1/M0) - M0) = 0: segregation moves no net volume.
+// z points up from the base: nodes larger than the mean rise (v_s,z > 0), smaller sink.
+// x points down-slope: with x_factor = 1 (the thesis) large nodes also drift down-slope
+// relative to the bulk, so (v_s,x, v_s,z) is gravity's direction mirrored in the bed
+// plane; x_factor = -1 makes the segregation velocity anti-parallel to gravity, 0 removes
+// the x component. On an x-periodic, x-uniform chute the x component has no effect.
+#include <algorithm>
+#include <cmath>
+
+#include "plugins.hpp"
+
+namespace polyseg::transport::detail {
+
+namespace {
+
+class MarksSegregation final : public SegregationVelocity {
+ public:
+  explicit MarksSegregation(const ClosureParameters& parameters)
+      : drag_(parameters.required("c", "inter-particle drag coefficient c [s^-2]")),
+        x_factor_(parameters.optional("x_factor", 1.0)) {
+    parameters.require_positive("c", drag_);
+  }
+
+  const ClosureInfo& info() const override { return marks_segregation_info(); }
+
+  void compute(const LocalState& state, std::span<double> velocity_x,
+               std::span<double> velocity_z) const override {
+    const double mean = state.mean_diameter;
+    if (!(mean > 0.0)) {
+      std::fill(velocity_x.begin(), velocity_x.end(), 0.0);
+      std::fill(velocity_z.begin(), velocity_z.end(), 0.0);
+      return;
+    }
+    const double scale = std::abs(state.shear_rate) * state.gravity / drag_;
+    const double normal = scale * std::cos(state.inclination);
+    const double along = x_factor_ * scale * std::sin(state.inclination);
+    for (int a = 0; a < state.nodes; ++a) {
+      const double excess = state.node_sizes[a] / mean - 1.0;
+      velocity_z[a] = normal * excess;
+      velocity_x[a] = along * excess;
+    }
+  }
+
+ private:
+  double drag_;
+  double x_factor_;
+};
+
+}  // namespace
+
+const ClosureInfo& marks_segregation_info() {
+  static const ClosureInfo info{
+      "marks",
+      "Marks et al. segregation velocity, thesis Eqs. 5.10-5.12: v_s = gamma_dot g / c "
+      "(x_factor sin(theta), cos(theta)) (xi_a/(M1/M0) - 1)",
+      {{"c", "s^-2", "inter-particle drag coefficient (thesis: 6e4)", true, 0.0},
+       {"x_factor", "-",
+        "factor on the down-slope component, Eq. 5.10 (1 = thesis, 0 = off, -1 = against "
+        "gravity)",
+        false, 1.0}}};
+  return info;
+}
+
+std::unique_ptr<SegregationVelocity> make_marks_segregation(const ClosureParameters& parameters) {
+  return std::make_unique<MarksSegregation>(parameters);
+}
+
+}  // namespace polyseg::transport::detail

@@ -1,0 +1,280 @@
+// TransportOperator: construction, node recovery and diagnostics. The flux loops live in
+// advection.cpp and diffusion.cpp.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "operator_access.hpp"
+
+namespace polyseg::transport {
+
+TransportOperator::TransportOperator(const Grid& grid, int nodes, StateLayout layout,
+                                     std::unique_ptr<AdvectionScheme> scheme,
+                                     std::unique_ptr<SegregationVelocity> segregation,
+                                     std::unique_ptr<Diffusivity> diffusivity,
+                                     PhysicalConstants constants, bool dqmom_sources,
+                                     double min_weight)
+    : grid_(grid),
+      nodes_(nodes),
+      layout_(layout),
+      scheme_(std::move(scheme)),
+      segregation_(std::move(segregation)),
+      diffusivity_(std::move(diffusivity)),
+      constants_(std::move(constants)),
+      dqmom_sources_(dqmom_sources),
+      min_weight_(min_weight) {
+  if (nodes < 1 || nodes > pbe::kMaxNodes)
+    throw std::invalid_argument("TransportOperator: nodes = " + std::to_string(nodes) +
+                                "; must lie in [1, " + std::to_string(pbe::kMaxNodes) + "]");
+  layout_.validate(nodes);
+  if (!scheme_ || !segregation_ || !diffusivity_)
+    throw std::invalid_argument(
+        "TransportOperator: the advection scheme, segregation velocity and diffusivity must "
+        "all be given (use the 'none' closures to switch a term off)");
+  constants_.validate(nodes);
+  if (!(min_weight >= 0.0) || !std::isfinite(min_weight))
+    throw std::invalid_argument("TransportOperator: min_weight must be finite and >= 0");
+  const std::size_t entries = grid_.cells() * static_cast<std::size_t>(nodes);
+  xi_.assign(entries, 0.0);
+  valid_.assign(entries, 0);
+  chi_.assign(entries, 0.0);
+  cell_diffusivity_.assign(grid_.cells(), 0.0);
+}
+
+void TransportOperator::check_sizes(std::span<const double> y, const FlowFields& flow,
+                                    std::span<const double> ydot, const char* caller) const {
+  const std::size_t cells = grid_.cells();
+  const std::size_t needed = layout_.state_size(cells);
+  if (y.size() < needed)
+    throw std::invalid_argument(std::string("TransportOperator::") + caller + ": state has " +
+                                std::to_string(y.size()) + " entries; the layout needs " +
+                                std::to_string(needed));
+  if (ydot.data() != nullptr && ydot.size() != y.size())
+    throw std::invalid_argument(std::string("TransportOperator::") + caller +
+                                ": ydot size differs from y size");
+  const auto check = [&](std::span<const double> field, const char* name) {
+    if (!field.empty() && field.size() != cells)
+      throw std::invalid_argument(std::string("TransportOperator::") + caller + ": FlowFields." +
+                                  name + " has " + std::to_string(field.size()) +
+                                  " entries; must be empty or one per cell (" +
+                                  std::to_string(cells) + ")");
+  };
+  check(flow.velocity_x, "velocity_x");
+  check(flow.velocity_z, "velocity_z");
+  check(flow.shear_rate, "shear_rate");
+  check(flow.pressure, "pressure");
+}
+
+void TransportOperator::compute_nodes(std::span<const double> y) const {
+  const std::size_t cells = grid_.cells();
+  const int n = nodes_;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double* phi = y.data() + c * layout_.cell_stride + layout_.offset_phi;
+    const double* sigma = y.data() + c * layout_.cell_stride + layout_.offset_sigma;
+    double weight_sum = 0.0;
+    double sigma_sum = 0.0;
+    for (int a = 0; a < n; ++a) {
+      if (phi[a] > min_weight_) {
+        weight_sum += phi[a];
+        sigma_sum += sigma[a];
+      }
+    }
+    const double mean = weight_sum > 0.0 && sigma_sum > 0.0 ? sigma_sum / weight_sum : 0.0;
+    double* xi = xi_.data() + c * n;
+    unsigned char* valid = valid_.data() + c * n;
+    for (int a = 0; a < n; ++a) {
+      valid[a] = phi[a] > min_weight_ ? 1 : 0;
+      xi[a] = valid[a] ? sigma[a] / phi[a] : mean;
+    }
+  }
+}
+
+void TransportOperator::fill_state(LocalState& state, const double* phi, const double* xi,
+                                   double shear, double pressure) const {
+  state.nodes = nodes_;
+  state.weights = {phi, static_cast<std::size_t>(nodes_)};
+  state.node_sizes = {xi, static_cast<std::size_t>(nodes_)};
+  double m[4] = {0, 0, 0, 0};
+  for (int a = 0; a < nodes_; ++a) {
+    const double x = xi[a];
+    m[0] += phi[a];
+    m[1] += phi[a] * x;
+    m[2] += phi[a] * x * x;
+    m[3] += phi[a] * x * x * x;
+  }
+  std::copy(m, m + 4, state.moments);
+  state.mean_diameter = m[0] > 0.0 && m[1] > 0.0 ? m[1] / m[0] : 0.0;
+  state.shear_rate = shear;
+  state.pressure = pressure;
+  state.gravity = constants_.gravity;
+  state.inclination = constants_.inclination;
+  state.intrinsic_density = constants_.intrinsic_density;
+  state.node_densities = constants_.node_densities;
+  state.solid_fraction = constants_.solid_fraction;
+}
+
+void TransportOperator::cell_moments(std::span<const double> y, int count,
+                                     std::span<double> out) const {
+  check_sizes(y, {}, {}, "cell_moments");
+  const std::size_t cells = grid_.cells();
+  if (count < 1 || out.size() != cells * static_cast<std::size_t>(count))
+    throw std::invalid_argument(
+        "TransportOperator::cell_moments: out must hold cells * count "
+        "entries with count >= 1");
+  compute_nodes(y);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double* phi = y.data() + c * layout_.cell_stride + layout_.offset_phi;
+    const double* sigma = y.data() + c * layout_.cell_stride + layout_.offset_sigma;
+    const double* xi = xi_.data() + c * nodes_;
+    double* m = out.data() + c * count;
+    std::fill(m, m + count, 0.0);
+    for (int a = 0; a < nodes_; ++a) {
+      // M0 and M1 as plain sums of the transported unknowns, so conservation checks see
+      // exactly what the fluxes moved.
+      m[0] += phi[a];
+      if (count > 1) m[1] += sigma[a];
+      double power = phi[a] * xi[a];
+      for (int k = 2; k < count; ++k) {
+        power *= xi[a];
+        m[k] += power;
+      }
+    }
+  }
+}
+
+double TransportOperator::max_local_m0_deviation(std::span<const double> y,
+                                                 double reference) const {
+  check_sizes(y, {}, {}, "max_local_m0_deviation");
+  double deviation = 0.0;
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    const double* phi = y.data() + c * layout_.cell_stride + layout_.offset_phi;
+    double m0 = 0.0;
+    for (int a = 0; a < nodes_; ++a) m0 += phi[a];
+    deviation = std::max(deviation, std::abs(m0 - reference));
+  }
+  return deviation;
+}
+
+ClipReport TransportOperator::clip(std::span<double> y, double xi_min, double xi_max) const {
+  check_sizes(y, {}, {}, "clip");
+  if (!(xi_min <= xi_max))
+    throw std::invalid_argument("TransportOperator::clip: xi_min must not exceed xi_max");
+  ClipReport report;
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    double* phi = y.data() + c * layout_.cell_stride + layout_.offset_phi;
+    double* sigma = y.data() + c * layout_.cell_stride + layout_.offset_sigma;
+    for (int a = 0; a < nodes_; ++a) {
+      if (phi[a] < 0.0) {
+        ++report.weights_clipped;
+        report.max_negative_weight = std::max(report.max_negative_weight, -phi[a]);
+        phi[a] = 0.0;
+        sigma[a] = 0.0;
+        continue;
+      }
+      if (phi[a] <= min_weight_) continue;  // node undefined: nothing to project
+      const double xi = sigma[a] / phi[a];
+      if (xi < xi_min || xi > xi_max) {
+        const double projected = std::clamp(xi, xi_min, xi_max);
+        ++report.nodes_clipped;
+        report.max_node_excess = std::max(report.max_node_excess, std::abs(xi - projected));
+        sigma[a] = phi[a] * projected;
+      }
+    }
+  }
+  return report;
+}
+
+double TransportOperator::max_stable_explicit_step(std::span<const double> y,
+                                                   const FlowFields& flow) const {
+  check_sizes(y, flow, {}, "max_stable_explicit_step");
+  compute_nodes(y);
+  const int n = nodes_;
+  std::fill(chi_.begin(), chi_.end(), 0.0);  // reused: outgoing rate per (cell, node)
+  double velocity[pbe::kMaxNodes];
+  const auto accumulate = [&](std::size_t left, std::size_t right, double h) {
+    for (int a = 0; a < n; ++a) {
+      const double w = velocity[a];
+      if (w > 0.0) chi_[left * n + a] += w / h;
+      if (w < 0.0) chi_[right * n + a] -= w / h;
+    }
+  };
+  const int nx = grid_.nx();
+  const int nz = grid_.nz();
+  for (int ix = 0; ix < nx; ++ix) {
+    for (int j = 1; j < nz; ++j) {
+      const std::size_t left = grid_.index(ix, j - 1);
+      const std::size_t right = grid_.index(ix, j);
+      face_velocities(y, flow, left, right, true, detail::face_mean(flow.velocity_z, left, right),
+                      velocity);
+      accumulate(left, right, grid_.dz());
+    }
+  }
+  if (nx > 1) {
+    for (int ix = 0; ix < nx; ++ix) {
+      for (int j = 0; j < nz; ++j) {
+        const std::size_t left = grid_.index((ix + nx - 1) % nx, j);
+        const std::size_t right = grid_.index(ix, j);
+        face_velocities(y, flow, left, right, false,
+                        detail::face_mean(flow.velocity_x, left, right), velocity);
+        accumulate(left, right, grid_.dx());
+      }
+    }
+  }
+  const double fastest = *std::max_element(chi_.begin(), chi_.end());
+  return fastest > 0.0 ? scheme_->info().cfl / fastest : std::numeric_limits<double>::infinity();
+}
+
+double TransportOperator::max_stable_diffusion_step(std::span<const double> y,
+                                                    const FlowFields& flow) const {
+  check_sizes(y, flow, {}, "max_stable_diffusion_step");
+  if (!has_diffusion()) return std::numeric_limits<double>::infinity();
+  compute_nodes(y);
+  compute_cell_diffusivity(y, flow);
+  const int nx = grid_.nx();
+  const int nz = grid_.nz();
+  const double kz = 1.0 / (grid_.dz() * grid_.dz());
+  const double kx = 1.0 / (grid_.dx() * grid_.dx());
+  double fastest = 0.0;
+  for (int ix = 0; ix < nx; ++ix) {
+    for (int j = 0; j < nz; ++j) {
+      const std::size_t c = grid_.index(ix, j);
+      const double d = cell_diffusivity_[c];
+      double rate = 0.0;
+      if (j > 0) rate += 0.5 * (d + cell_diffusivity_[grid_.index(ix, j - 1)]) * kz;
+      if (j + 1 < nz) rate += 0.5 * (d + cell_diffusivity_[grid_.index(ix, j + 1)]) * kz;
+      if (nx > 1) {
+        rate += 0.5 * (d + cell_diffusivity_[grid_.index((ix + nx - 1) % nx, j)]) * kx;
+        rate += 0.5 * (d + cell_diffusivity_[grid_.index((ix + 1) % nx, j)]) * kx;
+      }
+      fastest = std::max(fastest, rate);
+    }
+  }
+  return fastest > 0.0 ? 1.0 / fastest : std::numeric_limits<double>::infinity();
+}
+
+namespace {
+
+Bandwidth band_for_reach(const Grid& grid, std::size_t stride, int reach) {
+  // Cell distance of the farthest coupled cell: z neighbours within `reach`; x neighbours
+  // at +-nz cells, and with periodic wrap (nx > 2) the far end of the row.
+  std::size_t cells = static_cast<std::size_t>(std::min(reach, grid.nz() - 1));
+  if (grid.nx() == 2) cells = std::max<std::size_t>(cells, grid.nz());
+  if (grid.nx() > 2) cells = static_cast<std::size_t>(grid.nx() - 1) * grid.nz();
+  const std::size_t maximum = grid.cells() * stride - 1;
+  const auto band = static_cast<int>(std::min(maximum, cells * stride + stride - 1));
+  return {band, band};
+}
+
+}  // namespace
+
+Bandwidth TransportOperator::advection_bandwidth() const {
+  return band_for_reach(grid_, layout_.cell_stride, scheme_->info().order == 1 ? 1 : 2);
+}
+
+Bandwidth TransportOperator::diffusion_bandwidth() const {
+  return band_for_reach(grid_, layout_.cell_stride, 1);
+}
+
+}  // namespace polyseg::transport
