@@ -87,6 +87,7 @@ struct SeriesPoint {
   double time = 0.0;
   std::size_t particles = 0;
   double base = 0.0, surface = 0.0, mean_ux = 0.0, mean_ux_flowing = 0.0;
+  std::size_t below_base = 0;  ///< bed particles whose centre lies below the base level
 };
 
 std::ofstream open_output(const fs::path& path, PostprocessSummary& summary) {
@@ -146,6 +147,7 @@ PostprocessSummary postprocess(const PostprocessSettings& settings) {
       const double v = std::pow(frame.diameter[i], 3);
       volume += v;
       momentum += v * frame.vx[i];
+      point.below_base += frame.z[i] < g.base;
       if (frame.z[i] <= g.surface) {
         volume_flowing += v;
         momentum_flowing += v * frame.vx[i];
@@ -204,12 +206,12 @@ PostprocessSummary postprocess(const PostprocessSettings& settings) {
   std::size_t depth_count = 0;
   {
     std::ofstream out = open_output(settings.output_directory / "series.csv", summary);
-    out << "t,particles,base_height_m,surface_height_m,bed_depth_m,mean_ux_m_s,mean_ux_flowing_m_"
-           "s\n";
+    out << "t,particles,base_height_m,surface_height_m,bed_depth_m,mean_ux_m_s,"
+           "mean_ux_flowing_m_s,below_base\n";
     for (const auto& p : series) {
       out << number(p.time) << ',' << p.particles << ',' << number(p.base) << ','
           << number(p.surface) << ',' << number(p.surface - p.base) << ',' << number(p.mean_ux)
-          << ',' << number(p.mean_ux_flowing) << '\n';
+          << ',' << number(p.mean_ux_flowing) << ',' << p.below_base << '\n';
       if (p.time >= summary.average_from - 1e-12 && p.time <= summary.average_to + 1e-12) {
         depth_sum += p.surface - p.base;
         ++depth_count;

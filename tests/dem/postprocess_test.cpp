@@ -156,6 +156,7 @@ TEST(Postprocess, SyntheticBedGivesKnownLayersProfilesAndSummary) {
     momentum += v * 0.1 * (k + 1);
   }
   EXPECT_NEAR(std::stod(series[0].at("mean_ux_m_s")), momentum / volume, 1e-8);
+  EXPECT_EQ(series[0].at("below_base"), "0");
 
   // Rheology: lattice layer k carries 24 spheres; p from the solid above, I = 200 d / sqrt(p/rho).
   const auto rheology = read_csv(settings.output_directory / "rheology.csv");

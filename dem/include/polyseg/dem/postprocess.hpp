@@ -6,8 +6,10 @@
 //   layers.csv   t,layer,M0..M{2n-1},phi_1..n,xi_1..n,sigma_1..n   (see layers_csv.hpp)
 //   psd.csv      t,layer,particles,diameter_m,volume_fraction   one row per size class
 //   series.csv   t,particles,base_height_m,surface_height_m,bed_depth_m,mean_ux_m_s,
-//                mean_ux_flowing_m_s   (volume-weighted mean v_x of the bed, of all bed
-//                particles and of those below the free surface)
+//                mean_ux_flowing_m_s,below_base   (volume-weighted mean v_x of all bed
+//                particles and of those below the free surface; the number of bed particles
+//                whose centre lies below the base level, i.e. caught in the base roughness and
+//                in no layer)
 //   profile.csv  z,u,solid_fraction,shear_rate   time average over the steady window;
 //                z in m above the base (bin centres), u in m/s, shear rate in 1/s
 //   summary.csv  quantity,value   frames, times, steady-state times, averaging window
