@@ -22,6 +22,8 @@ LocalState state_of(std::vector<double>& phi, std::vector<double>& xi, double sh
   s.shear_rate = shear;
   s.gravity = 9.81;
   s.inclination = theta;
+  s.cos_inclination = std::cos(theta);
+  s.sin_inclination = std::sin(theta);
   s.intrinsic_density = 2000.0;
   s.solid_fraction = 0.63;
   return s;

@@ -37,8 +37,8 @@ class MarksSegregation final : public SegregationVelocity {
       return;
     }
     const double scale = std::abs(state.shear_rate) * state.gravity / drag_;
-    const double normal = scale * std::cos(state.inclination);
-    const double along = x_factor_ * scale * std::sin(state.inclination);
+    const double normal = scale * state.cos_inclination;
+    const double along = x_factor_ * scale * state.sin_inclination;
     for (int a = 0; a < state.nodes; ++a) {
       const double excess = state.node_sizes[a] / mean - 1.0;
       velocity_z[a] = normal * excess;

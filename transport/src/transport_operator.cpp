@@ -36,6 +36,8 @@ TransportOperator::TransportOperator(const Grid& grid, int nodes, StateLayout la
   constants_.validate(nodes);
   if (!(min_weight >= 0.0) || !std::isfinite(min_weight))
     throw std::invalid_argument("TransportOperator: min_weight must be finite and >= 0");
+  cos_inclination_ = std::cos(constants_.inclination);
+  sin_inclination_ = std::sin(constants_.inclination);
   const std::size_t entries = grid_.cells() * static_cast<std::size_t>(nodes);
   xi_.assign(entries, 0.0);
   valid_.assign(entries, 0);
@@ -110,6 +112,8 @@ void TransportOperator::fill_state(LocalState& state, const double* phi, const d
   state.pressure = pressure;
   state.gravity = constants_.gravity;
   state.inclination = constants_.inclination;
+  state.cos_inclination = cos_inclination_;
+  state.sin_inclination = sin_inclination_;
   state.intrinsic_density = constants_.intrinsic_density;
   state.node_densities = constants_.node_densities;
   state.solid_fraction = constants_.solid_fraction;

@@ -21,6 +21,8 @@ struct LocalState {
   double pressure = 0.0;                   ///< [Pa]
   double gravity = 0.0;                    ///< g [m/s^2]
   double inclination = 0.0;                ///< theta [rad]
+  double cos_inclination = 1.0;            ///< cos(theta), precomputed
+  double sin_inclination = 0.0;            ///< sin(theta), precomputed
   double intrinsic_density = 0.0;          ///< rho* [kg/m^3]
   std::span<const double> node_densities;  ///< per node [kg/m^3] (empty: all rho*)
   double solid_fraction = 0.0;             ///< nu [-]

@@ -144,6 +144,8 @@ class TransportOperator {
   PhysicalConstants constants_;
   bool dqmom_sources_;
   double min_weight_;
+  double cos_inclination_ = 1.0;
+  double sin_inclination_ = 0.0;
 
   // Scratch (sized once): nodes per cell, validity, diffusivity, chi.
   mutable std::vector<double> xi_;
