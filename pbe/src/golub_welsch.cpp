@@ -1,15 +1,16 @@
 // Golub-Welsch: Gauss nodes and weights from the Jacobi matrix of the recurrence.
 //
-// The hot path (JacobiEigenPath::fast) needs neither eigenvectors nor square roots: the
-// nodes come from the rational QL iteration on the squared off-diagonal (tqlrat), the
-// weights, the squared first eigenvector components, from the Christoffel numbers of the
-// recurrence. Eigen's SelfAdjointEigenSolver::computeFromTridiagonal with eigenvectors stays
-// as the reference path (JacobiEigenPath::eigen); the tests check the two against each other.
-// Measured (n = 4): the fast path is 3x faster than a first-row-only implicit QL and 6x
-// faster than the Eigen solver.
+// The hot path (JacobiEigenPath::fast) runs the implicit QL iteration with Wilkinson shifts
+// (EISPACK imtql2, as in Golub & Welsch 1969) and rotates only the first row of the
+// eigenvector matrix: O(n) work per rotation instead of O(n^2) for Eigen's
+// SelfAdjointEigenSolver::computeFromTridiagonal, which stays as the reference path
+// (JacobiEigenPath::eigen); the tests check the two against each other. Measured (n = 4):
+// 1.6x faster than the Eigen solver. (Christoffel-number weights after a square-root-free QL
+// were 20% faster still but lose all accuracy when an off-diagonal b_k is tiny; rejected.)
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "moment_space.hpp"
 
@@ -54,88 +55,72 @@ bool eigen_solver_gauss(const double* a, const double* b, int n, double* nodes, 
   return true;
 }
 
-/// Eigenvalues by the rational QL iteration (EISPACK tqlrat, Reinsch 1973), which works on the
-/// squared off-diagonal b_k directly and needs no square root per rotation; ascending.
-bool rational_ql_nodes(const double* a, const double* b, int n, double* d) {
-  double e2[kMaxNodes];
+/// Implicit QL with Wilkinson shifts (EISPACK imtql2) on diag d and off-diagonal e (e[i]
+/// couples i and i + 1), applying each rotation only to the first row z of the eigenvector
+/// matrix, which is all the weights need.
+bool first_row_ql_gauss(const double* a, const double* b, int n, double* nodes, double* weights) {
+  double d[kMaxNodes], e[kMaxNodes], z[kMaxNodes];
   for (int i = 0; i < n; ++i) {
     d[i] = a[i];
-    e2[i] = i + 1 < n ? b[i + 1] : 0.0;
+    e[i] = i + 1 < n ? std::sqrt(b[i + 1]) : 0.0;
+    z[i] = i == 0 ? 1.0 : 0.0;
   }
   constexpr double epsilon = std::numeric_limits<double>::epsilon();
-  double f = 0.0, t = 0.0, tiny = 0.0, tiny2 = 0.0;
+  const int max_iterations = 30 * n;
   for (int l = 0; l < n; ++l) {
-    const double h0 = std::abs(d[l]) + std::sqrt(e2[l]);
-    if (t < h0) {
-      t = h0;
-      tiny = epsilon * t;
-      tiny2 = tiny * tiny;
-    }
-    int m = l;
-    while (m < n - 1 && e2[m] > tiny2) ++m;
-    if (m != l) {
-      for (int iteration = 0;; ++iteration) {
-        if (iteration == 30 * n) return false;
-        // Shift from the leading 2 x 2 block.
-        double s = std::sqrt(e2[l]);
-        double g = d[l];
-        double p = (d[l + 1] - g) / (2.0 * s);
-        double r = std::sqrt(p * p + 1.0);
-        d[l] = s / (p + std::copysign(r, p));
-        double h = g - d[l];
-        for (int i = l + 1; i < n; ++i) d[i] -= h;
-        f += h;
-        // Rational QL transformation.
-        g = d[m];
-        if (g == 0.0) g = tiny;
-        h = g;
-        s = 0.0;
-        for (int i = m - 1; i >= l; --i) {
-          p = g * h;
-          r = p + e2[i];
-          const double inv_r = 1.0 / r;
-          e2[i + 1] = s * r;
-          s = e2[i] * inv_r;
-          d[i + 1] = h + s * (h + d[i]);
-          g = d[i] - e2[i] / g;
-          if (g == 0.0) g = tiny;
-          h = g * p * inv_r;
+    int iterations = 0;
+    while (true) {
+      int m = l;
+      for (; m < n - 1; ++m)
+        if (std::abs(e[m]) <= epsilon * (std::abs(d[m]) + std::abs(d[m + 1]))) break;
+      if (m == l) break;
+      if (++iterations > max_iterations) return false;
+      // Wilkinson shift from the leading 2 x 2 block.
+      double g = (d[l + 1] - d[l]) / (2.0 * e[l]);
+      double r = std::sqrt(g * g + 1.0);
+      g = d[m] - d[l] + e[l] / (g + std::copysign(r, g));
+      double s = 1.0, c = 1.0, p = 0.0;
+      int i = m - 1;
+      bool underflow = false;
+      for (; i >= l; --i) {
+        const double f = s * e[i];
+        const double h = c * e[i];
+        r = std::sqrt(f * f + g * g);
+        e[i + 1] = r;
+        if (r == 0.0) {
+          d[i + 1] -= p;
+          e[m] = 0.0;
+          underflow = true;
+          break;
         }
-        e2[l] = s * g;
-        d[l] = h;
-        // Converged when the new squared off-diagonal is negligible (underflow-safe test).
-        if (h == 0.0 || std::abs(e2[l]) <= std::abs(tiny2 / h)) break;
-        e2[l] *= h;
-        if (e2[l] == 0.0) break;
+        const double inv_r = 1.0 / r;
+        s = f * inv_r;
+        c = g * inv_r;
+        g = d[i + 1] - p;
+        r = (d[i] - g) * s + 2.0 * c * h;
+        p = s * r;
+        d[i + 1] = g + p;
+        g = c * r - h;
+        const double zi1 = z[i + 1];
+        z[i + 1] = s * z[i] + c * zi1;
+        z[i] = c * z[i] - s * zi1;
       }
+      if (underflow) continue;
+      d[l] -= p;
+      e[l] = g;
+      e[m] = 0.0;
     }
-    const double eigenvalue = d[l] + f;
-    int i = l;
-    for (; i > 0 && eigenvalue < d[i - 1]; --i) d[i] = d[i - 1];
-    d[i] = eigenvalue;
+  }
+  // Insertion sort ascending (n is small).
+  for (int i = 0; i < n; ++i) {
+    nodes[i] = d[i];
+    weights[i] = z[i] * z[i];
+    for (int j = i; j > 0 && nodes[j - 1] > nodes[j]; --j) {
+      std::swap(nodes[j - 1], nodes[j]);
+      std::swap(weights[j - 1], weights[j]);
+    }
   }
   return true;
-}
-
-/// Christoffel numbers: w(x) = 1 / sum_{k<n} p_k(x)^2 / (b_1 ... b_k) for the monic
-/// orthogonal polynomials p_k of the recurrence (equal to the squared first eigenvector
-/// components of the Jacobi matrix).
-void christoffel_weights(const double* a, const double* b, int n, const double* nodes,
-                         double* weights) {
-  double inv_norms[kMaxNodes];  // 1 / (b_1 ... b_k)
-  inv_norms[0] = 1.0;
-  for (int k = 1; k < n; ++k) inv_norms[k] = inv_norms[k - 1] / b[k];
-  for (int node = 0; node < n; ++node) {
-    const double x = nodes[node];
-    double previous = 0.0, current = 1.0, sum = 1.0;
-    for (int k = 0; k + 1 < n; ++k) {
-      const double next = (x - a[k]) * current - b[k] * previous;
-      previous = current;
-      current = next;
-      sum += next * next * inv_norms[k + 1];
-    }
-    weights[node] = 1.0 / sum;
-  }
 }
 
 }  // namespace
@@ -152,9 +137,7 @@ bool gauss_from_jacobi(const double* a, const double* b, int n, double* nodes, d
     two_node_gauss(a[0], a[1], b[1], nodes, weights);
     return true;
   }
-  if (!rational_ql_nodes(a, b, n, nodes)) return false;
-  christoffel_weights(a, b, n, nodes, weights);
-  return true;
+  return first_row_ql_gauss(a, b, n, nodes, weights);
 }
 
 }  // namespace polyseg::pbe::detail

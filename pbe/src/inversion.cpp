@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "input_checks.hpp"
 #include "moment_space.hpp"
 
 namespace polyseg::pbe {
@@ -25,7 +26,11 @@ double consistency_tolerance(double boundary_tolerance) {
 }  // namespace
 
 QuadratureInverter::QuadratureInverter(InversionMethod method, double boundary_tolerance)
-    : method_(method), boundary_tolerance_(boundary_tolerance) {}
+    : method_(method), boundary_tolerance_(boundary_tolerance) {
+  if (!(boundary_tolerance >= 0.0 && boundary_tolerance < 0.5))
+    throw InputError("QuadratureInverter: boundary_tolerance = " +
+                     detail::format_number(boundary_tolerance) + " is invalid; allowed: [0, 0.5)");
+}
 
 QuadratureInverter& QuadratureInverter::compute(std::span<const double> moments, int nodes) {
   requested_ = nodes;

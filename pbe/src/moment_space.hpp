@@ -76,7 +76,7 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
 /// Relative size below which a product-difference zeta_j counts as a breakdown.
 inline constexpr double kProductDifferenceBreakdown = 1e-8;
 
-/// fast: closed form for n == 2, rational QL + Christoffel weights for n >= 3 (hot path);
+/// fast: closed form for n == 2, first-row implicit QL for n >= 3 (the hot path);
 /// eigen: Eigen's SelfAdjointEigenSolver::computeFromTridiagonal (the reference path).
 enum class JacobiEigenPath { fast, eigen };
 

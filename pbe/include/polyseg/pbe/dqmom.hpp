@@ -8,15 +8,21 @@
 // The node source of Eq. 5.24 is c^xi_a = (c^sigma_a - xi_a c^phi_a + 2 psi_a) / phi_a with
 // psi_a = D grad(phi_a).grad(xi_a).
 //
-// The system is solved in centred and scaled node coordinates (the sources of phi and of
-// the node are shift invariant; c^sigma transforms as sigma does), by partial-pivot LU.
-// Singular cases, never NaN/Inf:
-//  - nodes closer than `merge_tolerance` times the node spread (or all equal) are merged
-//    into clusters; the 2m x 2m system of the m clusters is solved and each cluster's sources
-//    are shared among its members in proportion to their weights; status `merged`.
-//  - if the (clustered) system's reciprocal condition estimate is below `min_rcond`, the
-//    sources are set to zero; status `singular`.
+// The system is solved in centred and scaled node coordinates, xi = centre + half eta with the
+// extreme (cluster) nodes at eta = -1, 1 (the sources of phi are shift invariant,
+// w = c^sigma - xi c^phi scales with half, chi with half^2). It is a confluent Vandermonde
+// system, solved exactly in O(n^2) by the Hermite interpolation basis of the nodes (see
+// dqmom.cpp; for n = 2 this is Eq. 5.21), which also gives the exact 1-norm condition number
+// of the row-equilibrated 2n x 2n matrix (row k divided by max(1, k)). Singular cases, never
+// NaN/Inf:
+//  - nodes closer than `merge_tolerance` times max(node spread, max |xi_a|) (or all equal) are
+//    merged into clusters (weighted mean node, summed chi); the 2m x 2m system of the m
+//    clusters is solved and each cluster's c^phi and c^sigma are shared among its members in
+//    proportion to their (positive) weights; status `merged`. One cluster gets zero sources.
+//  - if the condition number of the (clustered) system exceeds 1 / `min_rcond`, the sources
+//    are set to zero; status `singular` (also if a result would overflow).
 //  - a node whose weight is <= `min_weight` gets c^xi = 0 (its node is undefined).
+// Cost per call: O(n^2) for the sources, O(n^3) small operations for the condition number.
 #include <span>
 
 #include "polyseg/pbe/config.hpp"
@@ -28,11 +34,14 @@ const char* to_string(DqmomStatus status);
 
 class DqmomSolver {
  public:
+  /// Throws InputError unless merge_tolerance and min_rcond are in [0, 1) and min_weight is
+  /// finite and >= 0.
   explicit DqmomSolver(double merge_tolerance = 1e-6, double min_rcond = 1e-14,
                        double min_weight = 1e-300);
 
   /// psi may be empty (treated as zero). All spans of the same length n in [1, kMaxNodes].
-  /// Never throws, never allocates.
+  /// Never throws, never allocates. Invalid input (size mismatch, n out of range, NaN/Inf)
+  /// gives status invalid_input and zero sources (size n, or 0 if n is out of range).
   DqmomSolver& compute(std::span<const double> weights, std::span<const double> nodes,
                        std::span<const double> chi, std::span<const double> psi = {});
 
@@ -41,7 +50,8 @@ class DqmomSolver {
   const NodeVector& c_phi() const { return c_phi_; }
   const NodeVector& c_sigma() const { return c_sigma_; }
   const NodeVector& c_xi() const { return c_xi_; }
-  /// Estimate of the 1-norm condition number of the (scaled, clustered) system.
+  /// 1-norm condition number of the (scaled, row-equilibrated, clustered) system; 1 for a
+  /// single cluster, 0 after invalid input.
   double condition() const { return condition_; }
   /// Number of distinct node clusters the system was solved for.
   int clusters() const { return clusters_; }
@@ -55,7 +65,7 @@ class DqmomSolver {
 };
 
 /// Closed form of Eq. 5.21 for n = 2 (checked against the general solve in the tests).
-void dqmom_two_node_closed_form(double xi1, double xi2, double chi1, double chi2,
-                                double& c_phi1, double& c_sigma1);
+void dqmom_two_node_closed_form(double xi1, double xi2, double chi1, double chi2, double& c_phi1,
+                                double& c_sigma1);
 
 }  // namespace polyseg::pbe

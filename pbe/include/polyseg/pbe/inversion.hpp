@@ -4,11 +4,20 @@
 // Both build the Jacobi matrix of the recurrence of the orthogonal polynomials; nodes and
 // weights come from its symmetric tridiagonal eigenproblem (Golub-Welsch).
 //
-// Conditioning: the moments are first centred on the mean and scaled by the standard
-// deviation, xi = mean + spread * eta; the algorithms run on the eta-moments and the nodes
-// are mapped back. Moments on the boundary of moment space (e.g. a monodisperse PSD asked for
-// two nodes) give the largest exact quadrature with fewer nodes and status `reduced`; never
-// NaN. Usage, Eigen-style (allocate once, then compute per cell without heap allocation):
+// Conditioning: the moments are first transformed (binomial transform) to those of
+// eta = (xi - shift) / sd, with sd the standard deviation; the algorithms run on the
+// eta-moments and the nodes are mapped back. Wheeler centres on the mean (shift = mean).
+// Product-difference expands the continued fraction about eta = 0, which must lie below the
+// support, so its shift is mean - 2 sd, but not below xi = 0 when the mean is positive (a PSD);
+// a vanishing continued-fraction coefficient is reported as non_realizable ("breaks down").
+// The accuracy reached vs n is measured in docs/pbe.md: Wheeler is within a small factor of
+// the error that the rounding of double moments alone causes; product-difference fails
+// earlier. Moments on the boundary of moment space (b_k <= boundary_tolerance, relative to
+// the variance; the variance relative to M_2 / M_0) such as a monodisperse PSD asked for two
+// nodes give the largest exact quadrature with fewer nodes and status `reduced`, provided the
+// remaining moments agree with it (relative sqrt(boundary_tolerance)), else
+// `non_realizable`; never NaN. Usage, Eigen-style (allocate once, then compute per cell
+// without heap allocation):
 //
 //   QuadratureInverter inverter(InversionMethod::wheeler);
 //   inverter.compute(moments, 2);
@@ -37,6 +46,7 @@ InversionMethod parse_inversion_method(const std::string& name);
 
 class QuadratureInverter {
  public:
+  /// Throws InputError unless 0 <= boundary_tolerance < 0.5.
   explicit QuadratureInverter(InversionMethod method = InversionMethod::wheeler,
                               double boundary_tolerance = 1e-10);
 

@@ -1,0 +1,31 @@
+# ctest driver: install the PolySeg build into a scratch prefix, then configure, build and run
+# tests/embed against it through find_package(PolySeg COMPONENTS pbe).
+# Inputs: POLYSEG_BUILD_DIR, EMBED_SOURCE_DIR, WORK_DIR, CMAKE_GENERATOR.
+foreach(variable POLYSEG_BUILD_DIR EMBED_SOURCE_DIR WORK_DIR)
+  if(NOT DEFINED ${variable})
+    message(FATAL_ERROR "run_embed_test.cmake: ${variable} is not set")
+  endif()
+endforeach()
+
+set(prefix ${WORK_DIR}/prefix)
+set(build ${WORK_DIR}/build)
+file(REMOVE_RECURSE ${WORK_DIR})
+
+function(run_step description)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE output
+                  ERROR_VARIABLE output)
+  message(STATUS "${description}:\n${output}")
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "${description} failed (${result})")
+  endif()
+endfunction()
+
+run_step("install" ${CMAKE_COMMAND} --install ${POLYSEG_BUILD_DIR} --prefix ${prefix})
+set(generator_args)
+if(CMAKE_GENERATOR)
+  set(generator_args -G ${CMAKE_GENERATOR})
+endif()
+run_step("configure" ${CMAKE_COMMAND} -S ${EMBED_SOURCE_DIR} -B ${build} ${generator_args}
+         -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+run_step("build" ${CMAKE_COMMAND} --build ${build})
+run_step("run" ${build}/invert_table_5_1)
