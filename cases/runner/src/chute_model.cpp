@@ -216,12 +216,18 @@ integrators::OdeSystem ChuteModel::ode_system() {
   system.implicit_part = [this](double, std::span<const double> y, std::span<double> ydot) {
     implicit_rhs(y, ydot);
   };
-  // Couplings reach two cells: face diffusivities and cell shear rates use the neighbours'
-  // velocities, and the limited scheme reads two upwind cells. In 2D (z fastest) the x
-  // neighbours are cells_z cells away.
+  // Jacobian bands for the difference-quotient Newton matrix. Diffusion, sources and the
+  // viscous term couple nearest neighbours; the advective fluxes of the closures reach a
+  // further cell through the cell shear rates (which use the neighbours' velocities) and the
+  // limited scheme's second upwind cell. In 2D (z fastest) x neighbours are cells_z cells
+  // away. The implicit (stiff) part alone gets the nearest-neighbour band: an approximate
+  // Newton matrix costs a few iterations, a wider band costs every linear solve.
   int s = static_cast<int>(stride_);
-  int reach = scene_.geometry.cells_x > 1 ? 2 * scene_.geometry.cells_z : 2;
-  system.lower_bandwidth = system.upper_bandwidth = reach * s + s - 1;
+  int cell = scene_.geometry.cells_x > 1 ? scene_.geometry.cells_z : 1;
+  int advective_reach = scene_.numerics.scheme == "upwind" ? 1 : 2;
+  if (scene_.flow.type == FlowType::transient) ++advective_reach;
+  system.lower_bandwidth = system.upper_bandwidth = cell * s + s - 1;
+  system.full_lower_bandwidth = system.full_upper_bandwidth = advective_reach * cell * s + s - 1;
   return system;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -285,6 +286,29 @@ void write_summary(const RunSummary& summary, const fs::path& file, const std::s
   std::ofstream(file) << out.dump(2) << "\n";
 }
 
+/// k * interval rounded to 12 significant digits, so that output times do not depend on how
+/// they were reached (3 * 0.1 is 0.30000000000000004): a run that ends at 0.3 and is
+/// restarted lands on the same times as an uninterrupted one.
+double output_time(long k, double interval) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", static_cast<double>(k) * interval);
+  return std::strtod(text, nullptr);
+}
+
+integrators::IntegratorStats accumulate(integrators::IntegratorStats a,
+                                        const integrators::IntegratorStats& b) {
+  a.steps += b.steps;
+  a.explicit_rhs_evals += b.explicit_rhs_evals;
+  a.implicit_rhs_evals += b.implicit_rhs_evals;
+  a.jacobian_evals += b.jacobian_evals;
+  a.nonlinear_iterations += b.nonlinear_iterations;
+  a.linear_setups += b.linear_setups;
+  a.error_test_failures += b.error_test_failures;
+  a.convergence_failures += b.convergence_failures;
+  a.last_step = b.last_step;
+  return a;
+}
+
 void record_extremes(const ChuteModel& model, std::span<const double> y, RunSummary& summary) {
   int n = model.nodes();
   std::size_t stride = y.size() / model.cells();
@@ -346,13 +370,21 @@ RunSummary run_scene(const RunOptions& options) {
   settings.absolute_tolerance = scene.numerics.absolute_tolerance;
   settings.fixed_step = scene.numerics.fixed_step;
   settings.max_step = scene.numerics.max_step;
+  integrators::OdeSystem system = model.ode_system();
+  integrators::IntegratorStats finished;  // statistics of integrators already replaced
   std::unique_ptr<integrators::Integrator> integrator;
-  try {
-    integrator = integrators::make_integrator(settings, model.ode_system());
-  } catch (const std::invalid_argument& error) {
-    throw SceneError(scene.file.string() + ": key 'numerics': " + error.what());
-  }
-  integrator->reset(time, y);
+  // A checkpoint starts a new integrator, so that a run restarted from it continues exactly
+  // as the uninterrupted run (no step-size or Jacobian history crosses a checkpoint).
+  auto start_integrator = [&](double t0) {
+    if (integrator) finished = accumulate(finished, integrator->stats());
+    try {
+      integrator = integrators::make_integrator(settings, system);
+    } catch (const std::invalid_argument& error) {
+      throw SceneError(scene.file.string() + ": key 'numerics': " + error.what());
+    }
+    integrator->reset(t0, y);
+  };
+  start_integrator(time);
 
   RunOutputs outputs(model, options, options.restart ? time : -1.0);
   if (!options.restart) outputs.write(time, index, y);
@@ -368,7 +400,7 @@ RunSummary run_scene(const RunOptions& options) {
   std::string failure;
   std::vector<double> last_good = y;
   while (index < last_index) {
-    double target = std::min(scene.output.end_time, (index + 1) * interval);
+    double target = std::min(scene.output.end_time, output_time(index + 1, interval));
     try {
       integrator->advance(target, y);
     } catch (const integrators::IntegrationError& error) {
@@ -391,14 +423,12 @@ RunSummary run_scene(const RunOptions& options) {
     transport::SourceStats sources = model.source_stats();
     summary.merged_source_cells += sources.cells_merged;
     summary.singular_source_cells += sources.cells_singular;
-    summary.steps = base_steps + integrator->stats().steps;
+    summary.steps = base_steps + finished.steps + integrator->stats().steps;
     outputs.write(time, index, y);
     if (checkpoint_every > 0 && (index % checkpoint_every == 0 || index == last_index)) {
       write_checkpoint(checkpoint_file,
                        {fingerprint, time, index, summary.steps, summary.clipped_values, y});
-      // Restarting from a checkpoint must reproduce an uninterrupted run: both restart the
-      // integrator's step history here.
-      integrator->reset(time, y);
+      start_integrator(time);
     }
     progress.update(time, summary.steps);
     last_good = y;
@@ -407,7 +437,7 @@ RunSummary run_scene(const RunOptions& options) {
   summary.end_time = time;
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  summary.integrator = integrator->stats();
+  summary.integrator = accumulate(finished, integrator->stats());
   summary.layer_inversions_reduced = outputs.reduced_layer_inversions();
   double* drifts[4] = {&summary.m0_relative_drift, &summary.m1_relative_drift,
                        &summary.m2_relative_drift, &summary.m3_relative_drift};

@@ -198,10 +198,9 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
     if (!(scene.flow.mu_2 > scene.flow.mu_s)) rheology.fail("mu_2", "must be larger than mu_s");
     scene.flow.inertial_number_0 =
         rheology.quantity("I0", Quantity::dimensionless, Range::positive());
-    if (scene.flow.type == FlowType::transient) {
-      scene.flow.regularisation_shear_rate = rheology.quantity_or(
-          "regularisation_shear_rate", 1e-3, Quantity::rate, Range::positive());
-    }
+    // Read for every mu(I) flow, used by the transient one (a scene may switch flow.type).
+    scene.flow.regularisation_shear_rate =
+        rheology.quantity_or("regularisation_shear_rate", 1e-3, Quantity::rate, Range::positive());
     if (scene.geometry.cells_x > 1 && scene.flow.type == FlowType::transient) {
       geometry.fail("cells_x",
                     "the transient momentum solve is one-dimensional (z); use cells_x = 1 or "
