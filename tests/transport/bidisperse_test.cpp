@@ -87,11 +87,14 @@ Result steady_state(const std::string& scheme, int nz, double constant) {
     y[4 * j + 2] = kMean * kSmall;
     y[4 * j + 3] = (1.0 - kMean) * kLarge;
   }
+  // Backward Euler: its fixed point is the discrete steady state whatever the step, and
+  // Newton keeps the amount of each class. (Larger steps than 0.01 leave Newton too far from
+  // the segregated profile on the first step.)
   integrators::IntegratorSettings settings;
-  // IMEX: the limiter stays in the explicit part (its kinks stall Newton near steady state).
-  settings.method = "imex";
-  settings.relative_tolerance = 1e-10;
-  settings.absolute_tolerance = 1e-13;
+  settings.method = "implicit-euler";
+  settings.fixed_step = 0.01;
+  settings.relative_tolerance = 1e-9;
+  settings.absolute_tolerance = 1e-12;
   testing::integrate(*op, flow, y, 10.0, settings);  // ~10 diffusion times: steady
   std::vector<double> rate(y.size(), 0.0);
   op->add_advection(y, flow, rate);
