@@ -2,6 +2,8 @@
 # docs/pbe.md (a plain executable).
 polyseg_add_benchmark(pbe_benchmarks SOURCES inversion_benchmark.cpp dqmom_benchmark.cpp
                       LIBRARIES PolySeg::pbe benchmark::benchmark_main)
+# The Golub-Welsch comparison reaches the internal eigen paths.
+target_include_directories(pbe_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/pbe/src)
 
 add_executable(pbe_accuracy_table accuracy_table.cpp)
 target_compile_options(pbe_accuracy_table PRIVATE ${POLYSEG_WARNINGS})

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "moment_space.hpp"
 #include "polyseg/pbe/inversion.hpp"
 #include "polyseg/pbe/moments.hpp"
 
@@ -37,5 +38,32 @@ void BM_InvertWheeler(benchmark::State& state) {
 
 BENCHMARK(BM_InvertProductDifference)->DenseRange(1, 10);
 BENCHMARK(BM_InvertWheeler)->DenseRange(1, 10);
+
+/// The Golub-Welsch step alone on the Laguerre(3) Jacobi matrix: the hot path (closed form for
+/// n = 2, first-row QL) against Eigen's SelfAdjointEigenSolver::computeFromTridiagonal.
+void golub_welsch(benchmark::State& state, polyseg::pbe::detail::JacobiEigenPath path) {
+  const int n = static_cast<int>(state.range(0));
+  double a[polyseg::pbe::kMaxNodes + 1], b[polyseg::pbe::kMaxNodes + 1];
+  for (int k = 0; k < n; ++k) {
+    a[k] = 2 * k + 4;
+    b[k] = k * (k + 3.0);
+  }
+  double nodes[polyseg::pbe::kMaxNodes], weights[polyseg::pbe::kMaxNodes];
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(a);
+    polyseg::pbe::detail::gauss_from_jacobi(a, b, n, nodes, weights, path);
+    benchmark::DoNotOptimize(nodes);
+    benchmark::DoNotOptimize(weights);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+void BM_GolubWelschFast(benchmark::State& state) {
+  golub_welsch(state, polyseg::pbe::detail::JacobiEigenPath::fast);
+}
+void BM_GolubWelschEigen(benchmark::State& state) {
+  golub_welsch(state, polyseg::pbe::detail::JacobiEigenPath::eigen);
+}
+BENCHMARK(BM_GolubWelschFast)->Arg(2)->Arg(4)->Arg(8);
+BENCHMARK(BM_GolubWelschEigen)->Arg(2)->Arg(4)->Arg(8);
 
 }  // namespace

@@ -223,6 +223,8 @@ DqmomSolver& DqmomSolver::compute(std::span<const double> weights, std::span<con
       return *this;
     }
 
+  if (n == 2 && two_distinct_nodes(weights, nodes, chi, psi)) return *this;
+
   double lowest = nodes[0], highest = nodes[0];
   for (int a = 1; a < n; ++a) {
     lowest = std::min(lowest, nodes[a]);
@@ -284,6 +286,41 @@ DqmomSolver& DqmomSolver::compute(std::span<const double> weights, std::span<con
     status_ = DqmomStatus::singular;
   }
   return *this;
+}
+
+bool DqmomSolver::two_distinct_nodes(std::span<const double> weights, std::span<const double> nodes,
+                                     std::span<const double> chi, std::span<const double> psi) {
+  // The general path for n = 2 without clusters, written out (Eq. 5.21 at eta = -1, 1).
+  const int low = nodes[0] <= nodes[1] ? 0 : 1, high = 1 - low;
+  const double half = 0.5 * (nodes[high] - nodes[low]);
+  const double magnitude = std::max(std::abs(nodes[0]), std::abs(nodes[1]));
+  if (!(2.0 * half > merge_tolerance_ * std::max(2.0 * half, magnitude))) return false;
+  const double inv_half = 1.0 / half;
+  double cluster_phi[2], w_eta[2];
+  condition_ = two_cluster_solve(chi[low] * inv_half * inv_half, chi[high] * inv_half * inv_half,
+                                 cluster_phi, w_eta);
+  clusters_ = 2;
+  if (!(condition_ * min_rcond_ <= 1.0)) {
+    status_ = DqmomStatus::singular;
+    return true;
+  }
+  const int order[2] = {low, high};
+  for (int c = 0; c < 2; ++c) {
+    const int a = order[c];
+    const double w = half * w_eta[c];
+    c_phi_[a] = cluster_phi[c];
+    c_sigma_[a] = w + nodes[a] * cluster_phi[c];
+    const double gradient_term = psi.empty() ? 0.0 : 2.0 * psi[a];
+    c_xi_[a] = weights[a] > min_weight_ ? (w + gradient_term) / weights[a] : 0.0;
+  }
+  status_ = DqmomStatus::solved;
+  if (!c_phi_.allFinite() || !c_sigma_.allFinite() || !c_xi_.allFinite()) {
+    c_phi_.setZero();
+    c_sigma_.setZero();
+    c_xi_.setZero();
+    status_ = DqmomStatus::singular;
+  }
+  return true;
 }
 
 void dqmom_two_node_closed_form(double xi1, double xi2, double chi1, double chi2, double& c_phi1,

@@ -32,6 +32,39 @@ QuadratureInverter::QuadratureInverter(InversionMethod method, double boundary_t
                      detail::format_number(boundary_tolerance) + " is invalid; allowed: [0, 0.5)");
 }
 
+bool QuadratureInverter::two_node_wheeler(std::span<const double> moments) {
+  // Wheeler's recurrence for n = 2 written out in the original coordinates: a_0 = mean,
+  // b_1 = variance, a_1 = mean + c_3 / variance with the central moment c_3; then the 2 x 2
+  // Golub-Welsch closed form. Same arithmetic as the general path (centred moments), fewer
+  // operations on the latency chain. Only the interior case; the rest takes the general path.
+  const double inv_mass = 1.0 / moments[0];
+  const double mean = moments[1] * inv_mass;
+  const double mean_square = moments[2] * inv_mass;
+  const double variance = std::fma(-mean, mean, mean_square);
+  if (!(variance > boundary_tolerance_ * mean_square)) return false;
+  const double third = moments[3] * inv_mass;
+  const double c3 = third - 3.0 * mean * mean_square + 2.0 * mean * mean * mean;
+  const double half_gap = 0.5 * c3 / variance;  // (a_1 - a_0) / 2
+  const double r = std::sqrt(half_gap * half_gap + variance);
+  const double sum = r + std::abs(half_gap);
+  const double inverse = moments[0] / (2.0 * r * sum);
+  const double large = sum * sum * inverse, small = variance * inverse;
+  nodes_.resize(2);
+  weights_.resize(2);
+  jacobi_diagonal_.resize(2);
+  jacobi_offdiagonal_.resize(1);
+  nodes_[0] = mean + half_gap - r;
+  nodes_[1] = mean + half_gap + r;
+  weights_[0] = half_gap >= 0.0 ? large : small;
+  weights_[1] = half_gap >= 0.0 ? small : large;
+  jacobi_diagonal_[0] = mean;
+  jacobi_diagonal_[1] = mean + 2.0 * half_gap;
+  jacobi_offdiagonal_[0] = std::sqrt(variance);
+  if (!nodes_.allFinite() || !weights_.allFinite()) return false;
+  status_ = InversionStatus::success;
+  return true;
+}
+
 QuadratureInverter& QuadratureInverter::compute(std::span<const double> moments, int nodes) {
   requested_ = nodes;
   nodes_.resize(0);
@@ -72,6 +105,23 @@ QuadratureInverter& QuadratureInverter::compute(std::span<const double> moments,
     return fail(InversionStatus::invalid_input);
   }
 
+  if (nodes == 1) {
+    // Both algorithms reduce to a_0 = M_1 / M_0: one node at the mean, carrying M_0.
+    nodes_.resize(1);
+    weights_.resize(1);
+    jacobi_diagonal_.resize(1);
+    jacobi_offdiagonal_.resize(0);
+    nodes_[0] = jacobi_diagonal_[0] = moments[1] / moments[0];
+    weights_[0] = moments[0];
+    if (!std::isfinite(nodes_[0])) {
+      std::snprintf(message_, sizeof message_, "M_1 / M_0 overflows");
+      return fail(InversionStatus::non_realizable);
+    }
+    status_ = InversionStatus::success;
+    return *this;
+  }
+  if (method_ == InversionMethod::wheeler && nodes == 2 && two_node_wheeler(moments)) return *this;
+
   const detail::MomentLocation location =
       detail::locate_moments(moments, count, boundary_tolerance_);
   double shift = location.mean;
@@ -92,10 +142,22 @@ QuadratureInverter& QuadratureInverter::compute(std::span<const double> moments,
 
   const double length2 = scaled.scale * scaled.scale;
   if (recurrence.breakdown_index >= 0) {
+    if (std::isfinite(recurrence.breakdown_value))
+      std::snprintf(message_, sizeof message_,
+                    "product-difference breaks down: zeta_%d = %.3e vanishes (the expansion "
+                    "point lies inside the support); use wheeler",
+                    recurrence.breakdown_index, recurrence.breakdown_value * scaled.scale);
+    else
+      std::snprintf(message_, sizeof message_,
+                    "product-difference breaks down: zeta_%d is not finite (round-off in the P "
+                    "matrix); use wheeler or fewer nodes",
+                    recurrence.breakdown_index);
+    return fail(InversionStatus::non_realizable);
+  }
+  if (recurrence.stop_index >= 0 && !std::isfinite(recurrence.stop_value)) {
     std::snprintf(message_, sizeof message_,
-                  "product-difference breaks down: zeta_%d = %.3e vanishes (the expansion point "
-                  "lies inside the support); use wheeler",
-                  recurrence.breakdown_index, recurrence.breakdown_value * scaled.scale);
+                  "b_%d is not finite: the recurrence lost all accuracy (use fewer nodes)",
+                  recurrence.stop_index / 2);
     return fail(InversionStatus::non_realizable);
   }
   if (recurrence.stop_index >= 0 && !(recurrence.stop_value >= -boundary_tolerance_)) {

@@ -59,8 +59,8 @@ struct Recurrence {
   int stop_index = -1;
   double stop_value = 0.0;
   /// Product-difference only: index j of a continued-fraction coefficient zeta_j that
-  /// vanished with b still positive (the expansion point lies inside the support), so the
-  /// algorithm cannot continue; -1 otherwise. nodes is then the count before the breakdown.
+  /// vanished with b still positive (the expansion point lies inside the support) or is not
+  /// finite (the P matrix under/overflowed), so the algorithm cannot continue; -1 otherwise.
   int breakdown_index = -1;
   double breakdown_value = 0.0;
 };

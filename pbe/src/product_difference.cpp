@@ -30,18 +30,39 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
   for (int i = 0; i < count; ++i) previous[i] = (i % 2 == 0 ? 1.0 : -1.0) * moments.eta[i];
   previous[count] = 0.0;
 
-  // p0[j] = P(0, j); zeta[j] for j = 0..count-1.
-  std::array<double, kMaxMoments + 1> p0;
+  // Column j is stored divided by its scale s_j = s_{j-1} s_{j-2} sigma_j, with sigma_j the
+  // power of two that brings P(0, j) to [1, 2): the Hankel-determinant-like entries would
+  // otherwise under/overflow from n ~ 9 on. In these units (P' = P / s, B_j the bracket of
+  // the recursion in P'), zeta_{j-1} = B_j(0) / (P'(0,j-1) P'(0,j-2)) and
+  // b_k = sigma_2k B_2k+1(0) / (P'(0,2k-1)^2 P'(0,2k-2)). Scaling by powers of two is exact,
+  // so the results are those of the unscaled algorithm wherever that does not under/overflow.
+  std::array<double, kMaxMoments + 1> p0;     // P'(0, j)
+  std::array<double, kMaxMoments + 1> sigma;  // sigma_j
   std::array<double, kMaxMoments> zeta;
   zeta[0] = 0.0;
   p0[0] = 1.0;
   p0[1] = previous[0];
+  sigma[0] = sigma[1] = 1.0;
   for (int j = 2; j <= count; ++j) {
     for (int i = 0; i <= count - j; ++i)
       current[i] = previous[0] * older[i + 1] - older[0] * previous[i + 1];
-    p0[j] = current[0];
+    const double bracket = current[0];
     const int index = j - 1;  // zeta_index is now available
-    zeta[index] = p0[j] / (p0[j - 1] * p0[j - 2]);
+    zeta[index] = bracket / (p0[j - 1] * p0[j - 2]);
+    sigma[j] = 1.0;
+    if (bracket != 0.0) {
+      const int exponent = std::ilogb(bracket);
+      sigma[j] = std::ldexp(1.0, exponent);
+      for (int i = 0; i <= count - j; ++i) current[i] = std::ldexp(current[i], -exponent);
+    }
+    p0[j] = current[0];
+    // (For an even index, b_k and a vanishing zeta_2k-1 are examined first, below.)
+    if (index % 2 == 1 && !std::isfinite(zeta[index])) {
+      out.breakdown_index = index;
+      out.breakdown_value = zeta[index];
+      out.nodes = index / 2;
+      return;
+    }
     if (index % 2 == 1) {
       const int k = (index - 1) / 2;
       out.a[k] = zeta[index - 1] + zeta[index];
@@ -49,8 +70,8 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
     } else {
       const int k = index / 2;
       // b_k = zeta_2k-1 zeta_2k = P(0,2k+1) / (P(0,2k-1)^2 P(0,2k-2)): no division by
-      // P(0,2k), which vanishes when zeta_2k-1 does.
-      const double b = p0[j] / (p0[j - 2] * p0[j - 2] * p0[j - 3]);
+      // P(0,2k), which vanishes when zeta_2k-1 does (scaled form above).
+      const double b = sigma[j - 1] * bracket / (p0[j - 2] * p0[j - 2] * p0[j - 3]);
       out.b[k] = b;
       out.b_count = k + 1;
       if (!(b > tolerance)) {
@@ -62,6 +83,12 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
       if (!(std::abs(zeta[index - 1]) > kProductDifferenceBreakdown) && index + 1 < count) {
         out.breakdown_index = index - 1;
         out.breakdown_value = zeta[index - 1];
+        out.nodes = k;
+        return;
+      }
+      if (!std::isfinite(zeta[index])) {
+        out.breakdown_index = index;
+        out.breakdown_value = zeta[index];
         out.nodes = k;
         return;
       }

@@ -48,12 +48,13 @@ std::vector<ClassicalCase> cases() {
   const Tolerances uniform_w = {1e-14, 1e-14, 2e-13, 1e-12, 4e-11, 1e-9, 5e-8, 2e-7, 4e-5, 5e-4};
   const Tolerances uniform_pd = {1e-14, 1e-14, 5e-14, 2e-12, 2e-11, 2e-9, 5e-8, 2e-7, 2e-5, 1e-3};
   const Tolerances exp_w = {1e-15, 2e-14, 2e-14, 2e-14, 2e-14, 2e-14, 2e-14, 2e-14, 5e-14, 5e-14};
-  const Tolerances exp_pd = {1e-15, 2e-14, 2e-14, 2e-14, 2e-14, 2e-14, 2e-14, 2e-12, 0, 0};
+  const Tolerances exp_pd = {1e-15, 2e-14, 2e-14, 2e-14, 2e-14, 2e-14, 2e-14, 2e-12, 1e-10, 1e-9};
   const Tolerances beta_w = {1e-14, 1e-14, 5e-14, 3e-12, 3e-11, 2e-10, 1e-8, 5e-8, 2e-6, 3e-5};
-  const Tolerances beta_pd = {1e-14, 1e-14, 5e-14, 2e-12, 2e-11, 2e-10, 2e-9, 5e-8, 0, 0};
+  const Tolerances beta_pd = {1e-14, 1e-14, 5e-14, 2e-12, 2e-11, 2e-10, 2e-9, 5e-8, 3e-6, 1e-4};
   const Tolerances normal_w = {1e-15, 5e-14, 5e-14, 5e-14, 5e-14,
                                5e-14, 5e-14, 5e-14, 5e-14, 5e-14};
-  const Tolerances normal_pd = {1e-15, 5e-14, 5e-14, 5e-14, 5e-14, 5e-14, 5e-14, 1e-13, 0, 0};
+  const Tolerances normal_pd = {1e-15, 5e-14, 5e-14, 5e-14, 5e-14,
+                                5e-14, 5e-14, 1e-13, 1e-12, 5e-11};
   // N(20, 1): beyond n = 6 the double moments do not determine the quadrature (docs/pbe.md).
   const Tolerances shifted = {1e-15, 1e-13, 1e-13, 1e-13, 1e-13, 1e-13, 0, 0, 0, 0};
   return {

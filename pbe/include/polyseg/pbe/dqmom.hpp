@@ -57,6 +57,10 @@ class DqmomSolver {
   int clusters() const { return clusters_; }
 
  private:
+  /// n = 2 with two distinct nodes written out; false = take the general (clustering) path.
+  bool two_distinct_nodes(std::span<const double> weights, std::span<const double> nodes,
+                          std::span<const double> chi, std::span<const double> psi);
+
   double merge_tolerance_, min_rcond_, min_weight_;
   DqmomStatus status_ = DqmomStatus::invalid_input;
   double condition_ = 0.0;

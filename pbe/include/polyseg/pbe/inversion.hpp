@@ -70,6 +70,9 @@ class QuadratureInverter {
   const char* message() const { return message_; }
 
  private:
+  /// Closed-form Wheeler n = 2 for interior moments; false = take the general path.
+  bool two_node_wheeler(std::span<const double> moments);
+
   InversionMethod method_;
   double boundary_tolerance_;
   InversionStatus status_ = InversionStatus::invalid_input;
