@@ -2,12 +2,31 @@
 // P(i,1) = (-1)^i eta_i and P(i,j) = P(0,j-1) P(i+1,j-2) - P(0,j-2) P(i+1,j-1), the
 // continued-fraction coefficients are zeta_j = P(0,j+1) / (P(0,j) P(0,j-1)); then
 // a_k = zeta_2k + zeta_2k+1 and b_k = zeta_2k-1 zeta_2k.
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "moment_space.hpp"
 
 namespace polyseg::pbe::detail {
+
+namespace {
+
+/// floor(log2 |x|) for finite x != 0 from the IEEE exponent bits (ilogb without the call),
+/// clamped so that power_of_two of it and of its negative are normal numbers.
+int binary_exponent(double x) {
+  const auto biased = static_cast<int>((std::bit_cast<std::uint64_t>(x) >> 52) & 0x7ff);
+  return std::clamp(biased - 1023, -1022, 1022);
+}
+
+/// 2^e for e in [-1022, 1023], exactly.
+double power_of_two(int e) {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52);
+}
+
+}  // namespace
 
 void product_difference_recurrence(const ScaledMoments& moments, double tolerance,
                                    Recurrence& out) {
@@ -51,9 +70,10 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
     zeta[index] = bracket / (p0[j - 1] * p0[j - 2]);
     sigma[j] = 1.0;
     if (bracket != 0.0) {
-      const int exponent = std::ilogb(bracket);
-      sigma[j] = std::ldexp(1.0, exponent);
-      for (int i = 0; i <= count - j; ++i) current[i] = std::ldexp(current[i], -exponent);
+      const int exponent = binary_exponent(bracket);
+      sigma[j] = power_of_two(exponent);
+      const double inverse = power_of_two(-exponent);
+      for (int i = 0; i <= count - j; ++i) current[i] *= inverse;
     }
     p0[j] = current[0];
     // (For an even index, b_k and a vanishing zeta_2k-1 are examined first, below.)

@@ -8,16 +8,20 @@
 // eta = (xi - shift) / sd, with sd the standard deviation; the algorithms run on the
 // eta-moments and the nodes are mapped back. Wheeler centres on the mean (shift = mean).
 // Product-difference expands the continued fraction about eta = 0, which must lie below the
-// support, so its shift is mean - 2 sd, but not below xi = 0 when the mean is positive (a PSD);
-// a vanishing continued-fraction coefficient is reported as non_realizable ("breaks down").
-// The accuracy reached vs n is measured in docs/pbe.md: Wheeler is within a small factor of
-// the error that the rounding of double moments alone causes; product-difference fails
-// earlier. Moments on the boundary of moment space (b_k <= boundary_tolerance, relative to
-// the variance; the variance relative to M_2 / M_0) such as a monodisperse PSD asked for two
-// nodes give the largest exact quadrature with fewer nodes and status `reduced`, provided the
-// remaining moments agree with it (relative sqrt(boundary_tolerance)), else
-// `non_realizable`; never NaN. Usage, Eigen-style (allocate once, then compute per cell
-// without heap allocation):
+// support, so its shift is mean - 2 sd, but not below xi = 0 when the mean is positive (a
+// PSD); a vanishing continued-fraction coefficient is reported as non_realizable ("breaks
+// down"). Its P-matrix columns are rescaled by powers of two (exact) against under/overflow.
+// n = 1 (both methods) and n = 2 (Wheeler, interior moments) run closed forms of the same
+// recurrence. The accuracy reached vs n is measured in docs/pbe.md: Wheeler is within a
+// small factor of the error that the rounding of double moments alone causes;
+// product-difference loses accuracy faster.
+//
+// Boundary: moments on the boundary of moment space (b_k <= boundary_tolerance relative to
+// the variance; the variance relative to M_2 / M_0), such as a monodisperse PSD asked for two
+// nodes, give the largest exact quadrature with fewer nodes and status `reduced`, provided
+// the remaining moments agree with it (relative sqrt(boundary_tolerance) in the scaled
+// moments), else `non_realizable`; never NaN. Usage, Eigen-style (allocate once, then compute
+// per cell without heap allocation):
 //
 //   QuadratureInverter inverter(InversionMethod::wheeler);
 //   inverter.compute(moments, 2);
