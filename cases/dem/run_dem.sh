@@ -122,9 +122,13 @@ run_stage() {
 
 start="$(date +%s.%N)"
 run_stage screen.base.txt "${base_command[@]}"
-# Settled base monolayer -> create_atoms lines (created at rest in chute.liggghts).
-awk 'found { printf "create_atoms 1 single %s %s %s units box\n", $2, $3, $4 }
-     /^ITEM: ATOMS/ { found = 1 }' "${out}/base_dump.txt" > "${out}/base_atoms.liggghts"
+# Settled base monolayer -> create_atoms lines (created at rest in chute.liggghts). Positions
+# are wrapped into the periodic cell: a sphere that crossed x = lx since the last re-neighbouring
+# is dumped just outside it, and create_atoms would silently drop it.
+awk -v lx="${lx}" -v ly="${ly}" '
+  function wrap(v, l) { v -= l * int(v / l); return v < 0 ? v + l : v }
+  found { printf "create_atoms 1 single %.9g %.9g %s units box\n", wrap($2, lx), wrap($3, ly), $4 }
+  /^ITEM: ATOMS/ { found = 1 }' "${out}/base_dump.txt" > "${out}/base_atoms.liggghts"
 base_count="$(wc -l < "${out}/base_atoms.liggghts")"
 (( base_count > 0 )) || { echo "run_dem.sh: the base stage produced no base spheres" >&2; exit 1; }
 run_stage screen.txt "${chute_command[@]}"
