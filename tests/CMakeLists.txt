@@ -11,7 +11,7 @@ endfunction()
 
 add_subdirectory(pbe)
 if(NOT POLYSEG_PBE_ONLY)
-  foreach(subsystem integrators transport rheology output dem cases cli)
+  foreach(subsystem integrators transport rheology output dem cases cli stability)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${subsystem}/CMakeLists.txt)
       add_subdirectory(${subsystem})
     endif()
