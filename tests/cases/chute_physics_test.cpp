@@ -268,6 +268,49 @@ TEST(ChutePhysics, TransientFlowReachesTheFullyDevelopedProfile) {
   EXPECT_GT(order, 1.2);
 }
 
+TEST(ChutePhysics, MonodisperseSteadyStateIsTheBagnoldProfile) {
+  fs::path dir = temporary_directory("bagnold");
+  std::ofstream(dir / "mono.csv") << "diameter_m,volume_fraction\n1.25e-3,1\n";
+  std::vector<double> errors;
+  for (int nz : {20, 40, 80}) {
+    cases::Scene scene =
+        scene_of("periodic_chute.toml",
+                 {"geometry.cells_z=" + std::to_string(nz), "psd.nodes=1",
+                  "initial.classes=\"" + (dir / "mono.csv").string() + "\"",
+                  "flow.rheology.regularisation_shear_rate=1e-3",
+                  "numerics.relative_tolerance=1e-8", "numerics.absolute_tolerance=1e-12"});
+    cases::ChuteModel model(scene);
+    std::vector<double> y = integrate(model, 80.0);
+    cases::CellFields fields;
+    model.fields(y, fields);
+    rheology::ChuteColumn column{nz,
+                                 scene.geometry.depth,
+                                 scene.geometry.inclination,
+                                 scene.material.intrinsic_density,
+                                 scene.material.solid_fraction,
+                                 scene.material.gravity};
+    rheology::MuIParameters mu_i{scene.flow.mu_s, scene.flow.mu_2, scene.flow.inertial_number_0};
+    double error = 0.0;
+    for (int j = 0; j < nz; ++j) {
+      error = std::max(
+          error, std::abs(fields.velocity[j] - rheology::bagnold_velocity(column, mu_i, 1.25e-3,
+                                                                          column.cell_centre(j))));
+    }
+    double surface = rheology::bagnold_velocity(column, mu_i, 1.25e-3, scene.geometry.depth);
+    errors.push_back(error / surface);
+    std::printf("[ bagnold  ] nz = %d: max |u - u_Bagnold| / u_surface = %.3e\n", nz,
+                error / surface);
+  }
+  double order = std::log2(errors[1] / errors[2]);
+  std::printf(
+      "[ bagnold  ] observed order %.2f (3/2 expected: the shear rate ~ sqrt(h - z) at the "
+      "surface)\n",
+      order);
+  EXPECT_GT(order, 1.3);
+  EXPECT_LT(errors.back(), 1e-3);
+  fs::remove_all(dir);
+}
+
 TEST(ChuteRunner, RestartReproducesTheUninterruptedRun) {
   fs::path dir = temporary_directory("restart");
   cases::RunOptions options;
