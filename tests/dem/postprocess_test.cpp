@@ -222,3 +222,61 @@ TEST(Postprocess, BadSettingsAreNamed) {
 
 }  // namespace
 }  // namespace polyseg::dem
+
+namespace polyseg::dem {
+namespace {
+
+/// The synthetic dump text rewritten as a particle CSV (with a type column, no box).
+std::string csv_from_dump(const std::string& dump) {
+  std::istringstream in(dump);
+  std::ostringstream out;
+  out << "# synthetic bed\nid,type,diameter,x,y,z,vx,vy,vz\n";
+  bool atoms = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      atoms = true;
+      continue;
+    }
+    if (!atoms) continue;
+    std::istringstream fields(line);
+    std::string field, row;
+    while (fields >> field) row += (row.empty() ? "" : ",") + field;
+    out << row << '\n';
+  }
+  return out.str();
+}
+
+TEST(Postprocess, CsvFramesGiveTheSameLayersAsDumps) {
+  const auto dir = testing::scratch_directory();
+  std::filesystem::create_directories(dir / "dumps");
+  std::filesystem::create_directories(dir / "csv");
+  const auto from_dumps = synthetic_case(dir);
+  postprocess(from_dumps);
+  testing::write_file(dir / "csv" / "frame_0.csv", csv_from_dump(dump_text(0, 0.1)));
+  testing::write_file(dir / "csv" / "frame_1.csv", csv_from_dump(dump_text(50000, 0.3)));
+  auto from_csv = from_dumps;
+  from_csv.inputs = {dir / "csv"};
+  from_csv.format = InputFormat::csv;
+  from_csv.csv_frame_interval = 0.1;
+  from_csv.output_directory = dir / "out_csv";
+  // No box in a CSV: the cell lengths are required.
+  EXPECT_THROW(postprocess(from_csv), SettingsError);
+  from_csv.length_x = kNx * kPitch;
+  from_csv.length_y = kNy * kPitch;
+  const auto summary = postprocess(from_csv);
+  EXPECT_EQ(summary.frames, 2u);
+  const auto dumps = read_layers_csv(from_dumps.output_directory / "layers.csv");
+  const auto csvs = read_layers_csv(from_csv.output_directory / "layers.csv");
+  for (const auto& [name, records] : dumps.layers) {
+    ASSERT_EQ(csvs.layers.at(name).size(), records.size());
+    for (std::size_t j = 0; j < records.size(); ++j) {
+      EXPECT_NEAR(csvs.layers.at(name)[j].time, records[j].time, 1e-12);
+      for (int q = 0; q < 4; ++q)
+        EXPECT_NEAR(csvs.layers.at(name)[j].moments[q], records[j].moments[q], 1e-15);
+      EXPECT_NEAR(csvs.layers.at(name)[j].weights[0], records[j].weights[0], 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace polyseg::dem
