@@ -5,8 +5,9 @@
 // eigenvector matrix: O(n) work per rotation instead of O(n^2) for Eigen's
 // SelfAdjointEigenSolver::computeFromTridiagonal, which stays as the reference path
 // (JacobiEigenPath::eigen); the tests check the two against each other. Measured (n = 4):
-// 1.6x faster than the Eigen solver. (Christoffel-number weights after a square-root-free QL
-// were 20% faster still but lose all accuracy when an off-diagonal b_k is tiny; rejected.)
+// 1.5x faster than the Eigen solver (406 vs 614 ns). (Christoffel-number weights after a
+// square-root-free QL were 20% faster still but lose all accuracy when an off-diagonal b_k is tiny;
+// rejected.)
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
