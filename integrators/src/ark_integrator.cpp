@@ -52,9 +52,7 @@ class ArkIntegrator final : public ArkodeBase {
     check_flag(ARKStepSetInterpolantType(memory, ARK_INTERP_LAGRANGE), "ARKStepSetInterpolantType");
     check_flag(ARKStepSetMaxNumSteps(memory, settings_.max_steps), "ARKStepSetMaxNumSteps");
     // Tolerances also drive the Newton convergence test of fixed-step implicit methods.
-    check_flag(
-        ARKStepSStolerances(memory, settings_.relative_tolerance, settings_.absolute_tolerance),
-        "ARKStepSStolerances");
+    check_flag(set_tolerances(&ARKStepSStolerances, &ARKStepSVtolerances), "ARKStepSVtolerances");
     if (fi != nullptr) attach_linear_solver(memory);
     set_tables(memory, fe != nullptr, fi != nullptr);
     if (adaptive()) {

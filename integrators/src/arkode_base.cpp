@@ -67,6 +67,19 @@ void validate_common(const IntegratorSettings& settings, const OdeSystem& system
   if (!(settings.absolute_tolerance >= 0.0) || !std::isfinite(settings.absolute_tolerance))
     throw std::invalid_argument(method + "absolute_tolerance must be finite and >= 0 (got " +
                                 std::to_string(settings.absolute_tolerance) + ")");
+  if (!settings.absolute_tolerances.empty()) {
+    if (settings.absolute_tolerances.size() != system.size)
+      throw std::invalid_argument(method + "absolute_tolerances has " +
+                                  std::to_string(settings.absolute_tolerances.size()) +
+                                  " entries; must be empty or one per component (" +
+                                  std::to_string(system.size) + ")");
+    for (std::size_t i = 0; i < system.size; ++i) {
+      const double value = settings.absolute_tolerances[i];
+      if (!(value >= 0.0) || !std::isfinite(value))
+        throw std::invalid_argument(method + "absolute_tolerances[" + std::to_string(i) +
+                                    "] = " + std::to_string(value) + "; must be finite and >= 0");
+    }
+  }
   if (!(settings.max_step >= 0.0) || !std::isfinite(settings.max_step))
     throw std::invalid_argument(method + "max_step must be finite and >= 0 (0 = unlimited)");
   if (settings.max_steps < 1)
@@ -101,6 +114,19 @@ void ArkodeBase::check_flag(int flag, const char* call) const {
                            flag_name(flag) + (solver_message_.empty() ? "" : ": ") +
                            solver_message_);
   }
+}
+
+int ArkodeBase::set_tolerances(int (*scalar)(void*, double, double),
+                               int (*vector)(void*, double, N_Vector)) {
+  if (settings_.absolute_tolerances.empty())
+    return scalar(memory_, settings_.relative_tolerance, settings_.absolute_tolerance);
+  // ARKODE copies the tolerance vector, so a temporary view of the settings suffices.
+  N_Vector tolerances =
+      N_VMake_Serial(static_cast<sunindextype>(settings_.absolute_tolerances.size()),
+                     settings_.absolute_tolerances.data(), context_);
+  const int flag = vector(memory_, settings_.relative_tolerance, tolerances);
+  N_VDestroy(tolerances);
+  return flag;
 }
 
 void ArkodeBase::rebuild(double t0) {

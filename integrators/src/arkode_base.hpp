@@ -60,6 +60,8 @@ class ArkodeBase : public Integrator {
   /// Throws std::logic_error naming the SUNDIALS call when a configuration call fails.
   void check_flag(int flag, const char* call) const;
   bool adaptive() const { return settings_.fixed_step <= 0.0; }
+  /// Applies the scalar or per-component tolerances through the stepper's setter pair.
+  int set_tolerances(int (*scalar)(void*, double, double), int (*vector)(void*, double, N_Vector));
 
   IntegratorSettings settings_;
   OdeSystem system_;

@@ -39,9 +39,7 @@ class ErkIntegrator final : public ArkodeBase {
       check_flag(flag, "ERKStepSetTable");
     }
     if (adaptive()) {
-      check_flag(
-          ERKStepSStolerances(memory, settings_.relative_tolerance, settings_.absolute_tolerance),
-          "ERKStepSStolerances");
+      check_flag(set_tolerances(&ERKStepSStolerances, &ERKStepSVtolerances), "ERKStepSVtolerances");
       if (settings_.max_step > 0.0)
         check_flag(ERKStepSetMaxStep(memory, settings_.max_step), "ERKStepSetMaxStep");
     } else {

@@ -93,3 +93,47 @@ TEST(IntegratorUse, CatalogDescribesEveryName) {
 
 }  // namespace
 }  // namespace polyseg::integrators
+
+namespace polyseg::integrators {
+namespace {
+
+TEST(IntegratorTolerances, PerComponentAbsoluteTolerancesResolveSmallComponents) {
+  // y0' = -y0 (order 1), y1' = -y1 with y1 ~ 1e-9: a scalar absolute tolerance of 1e-6
+  // ignores y1's accuracy, per-component tolerances do not.
+  OdeSystem system;
+  system.size = 2;
+  system.explicit_part = [](double, std::span<const double> y, std::span<double> f) {
+    f[0] = -y[0];
+    f[1] = -3.0 * y[1];
+  };
+  const auto error_in_small = [&](IntegratorSettings settings) {
+    auto integrator = make_integrator(settings, system);
+    std::vector<double> y = {1.0, 1e-9};
+    integrator->reset(0.0, y);
+    integrator->advance(2.0, y);
+    return std::abs(y[1] - 1e-9 * std::exp(-6.0)) / (1e-9 * std::exp(-6.0));
+  };
+  IntegratorSettings scalar;
+  scalar.method = "explicit";
+  scalar.relative_tolerance = 1e-3;
+  scalar.absolute_tolerance = 1e-6;
+  IntegratorSettings vector = scalar;
+  vector.absolute_tolerances = {1e-6, 1e-18};
+  const double loose = error_in_small(scalar);
+  const double tight = error_in_small(vector);
+  EXPECT_LT(tight, 1e-2);
+  EXPECT_LT(tight, 0.1 * loose) << loose;
+}
+
+TEST(IntegratorTolerances, WrongSizedOrNegativeVectorsAreRejected) {
+  IntegratorSettings settings;
+  settings.absolute_tolerances = {1e-8, 1e-8, 1e-8};
+  EXPECT_NE(message_of(settings, testing::split_decay(1, 1)).find("absolute_tolerances"),
+            std::string::npos);
+  settings.absolute_tolerances = {-1.0};
+  EXPECT_NE(message_of(settings, testing::split_decay(1, 1)).find("absolute_tolerances[0]"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace polyseg::integrators

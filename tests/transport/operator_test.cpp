@@ -202,3 +202,54 @@ TEST(TransportOperator, StableStepFollowsTheFastestOutgoingVelocity) {
 
 }  // namespace
 }  // namespace polyseg::transport
+
+namespace polyseg::transport {
+namespace {
+
+TEST(TransportOperator, AbsoluteTolerancesScaleTheWeightedNodes) {
+  OperatorSpec spec = full_physics(1, 3);
+  spec.layout = StateLayout{5, 3, 0};
+  auto op = testing::make_operator(spec);
+  std::vector<double> atol(15, -1.0);
+  op->absolute_tolerances(atol, 1e-10, 1e-3);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(atol[c * 5 + 3], 1e-10);
+    EXPECT_EQ(atol[c * 5 + 0], 1e-13);
+    EXPECT_EQ(atol[c * 5 + 2], -1.0);  // the caller's slot is left alone
+  }
+}
+
+TEST(TransportOperator, RatesAreContinuousAcrossTheMinimumWeight) {
+  // Sweep one node's weight (sigma following at its size) through [0, 3 min_weight] in a
+  // cell whose neighbours have other node sizes: a jump in any rate would not shrink when
+  // the sweep is refined.
+  OperatorSpec spec = full_physics(1, 6);
+  spec.nodes = 3;
+  auto op = testing::make_operator(spec);
+  const Flow flow = some_flow(op->grid());
+  std::vector<double> y = testing::random_state(*op, 4, 1e-3, 2e-3);
+  const double m = 1e-8;  // the default min_weight
+  const auto largest_step = [&](int samples) {
+    double largest = 0.0;
+    std::vector<double> previous;
+    for (int i = 0; i <= samples; ++i) {
+      const double phi = 3.0 * m * i / samples;
+      testing::phi_of(y, *op, 2, 1) = phi;
+      testing::sigma_of(y, *op, 2, 1) = phi * 1.7e-3;
+      std::vector<double> rate(y.size(), 0.0);
+      op->add_advection(y, flow.fields(), rate);
+      op->add_diffusion_and_sources(y, flow.fields(), rate);
+      if (!previous.empty())
+        for (std::size_t k = 0; k < rate.size(); ++k)
+          largest = std::max(largest, std::abs(rate[k] - previous[k]));
+      previous = rate;
+    }
+    return largest;
+  };
+  const double coarse = largest_step(300);
+  const double fine = largest_step(3000);
+  EXPECT_LT(fine, 0.2 * coarse) << "coarse " << coarse << ", fine " << fine;
+}
+
+}  // namespace
+}  // namespace polyseg::transport

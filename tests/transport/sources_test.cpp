@@ -80,16 +80,18 @@ TEST_P(Stratified, SourcesAreActiveAndSatisfyEquation520InEveryCell) {
       c_sigma[a] =
           testing::sigma_of(with_sources, *dqmom, j, a) - testing::sigma_of(without, *dqmom, j, a);
     }
-    // chi_a = phi_a * 1/2 sum over the cell's interior faces of D (jump of xi_a / dz)^2.
+    // chi_a = 1/2 sum over the cell's interior faces of D (jump of xi_a / dz)^2 times the
+    // harmonic mean of the node's weights on the two sides.
     for (int a = 0; a < n; ++a) {
       double sum = 0.0;
       for (int nb : {j - 1, j + 1}) {
         if (nb < 0 || nb >= 40) continue;
-        const double jump =
-            testing::sigma_of(y, *dqmom, nb, a) / testing::phi_of(y, *dqmom, nb, a) - xi[a];
-        sum += kD * jump * jump / (dz * dz);
+        const double phi_c = testing::phi_of(y, *dqmom, j, a);
+        const double phi_nb = testing::phi_of(y, *dqmom, nb, a);
+        const double jump = testing::sigma_of(y, *dqmom, nb, a) / phi_nb - xi[a];
+        sum += kD * jump * jump / (dz * dz) * 2.0 * phi_c * phi_nb / (phi_c + phi_nb);
       }
-      chi[a] = testing::phi_of(y, *dqmom, j, a) * 0.5 * sum;
+      chi[a] = 0.5 * sum;
     }
     for (int k = 0; k < 2 * n; ++k) {
       double lhs = 0.0, rhs = 0.0, scale = 0.0;

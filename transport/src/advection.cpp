@@ -1,5 +1,6 @@
 // TransportOperator::add_advection: conservative upwind-biased fluxes of phi_a and sigma_a
 // with the bulk velocity plus each node's segregation velocity (thesis Eqs. 5.17, 5.18).
+#include <algorithm>
 #include <cmath>
 
 #include "operator_access.hpp"
@@ -21,11 +22,20 @@ void TransportOperator::face_velocities(std::span<const double> y, const FlowFie
   const double* sigma_l = y.data() + left * layout_.cell_stride + layout_.offset_sigma;
   const double* sigma_r = y.data() + right * layout_.cell_stride + layout_.offset_sigma;
   double phi[pbe::kMaxNodes];
+  double sigma[pbe::kMaxNodes];
   double xi[pbe::kMaxNodes];
+  double weight_sum = 0.0;
+  double sigma_sum = 0.0;
   for (int a = 0; a < n; ++a) {
     phi[a] = 0.5 * (phi_l[a] + phi_r[a]);
-    const double sigma = 0.5 * (sigma_l[a] + sigma_r[a]);
-    xi[a] = phi[a] > min_weight_ ? sigma / phi[a] : 0.5 * (xi_[left * n + a] + xi_[right * n + a]);
+    sigma[a] = 0.5 * (sigma_l[a] + sigma_r[a]);
+    weight_sum += phi[a];
+    sigma_sum += sigma[a];
+  }
+  const double mean = weight_sum > 0.0 && sigma_sum > 0.0 ? sigma_sum / weight_sum : 0.0;
+  for (int a = 0; a < n; ++a) {
+    const double trust = detail::node_reliability(phi[a], min_weight_);
+    xi[a] = trust > 0.0 ? trust * (sigma[a] / phi[a]) + (1.0 - trust) * mean : mean;
   }
   LocalState state;
   fill_state(state, phi, xi, detail::face_mean(flow.shear_rate, left, right),
@@ -68,31 +78,27 @@ void TransportOperator::add_advection(std::span<const double> y, const FlowField
       const std::size_t down = forward ? right : left;
       const std::size_t upup = forward ? beyond_left : beyond_right;
       const double phi_up = state[up * stride + op + a];
-      if (!valid_[up * n + a]) {
-        // Undefined upwind node (weight <= min_weight, possibly negative): first order on
-        // phi and sigma themselves, so the flux carries the cell's own sigma/phi.
-        const double f_phi = w * phi_up * inverse_h;
-        const double f_sigma = w * state[up * stride + os + a] * inverse_h;
-        rate[left * stride + op + a] -= f_phi;
-        rate[right * stride + op + a] += f_phi;
-        rate[left * stride + os + a] -= f_sigma;
-        rate[right * stride + os + a] += f_sigma;
-        continue;
-      }
+      const double sigma_up = state[up * stride + os + a];
+      const double trust_up = trust_[up * n + a];
       double phi_face = phi_up;
-      double xi_face = xi_[up * n + a];
+      double xi_face = ratio_[up * n + a];
       if (!first_order) {
         const double phi_uu = state[upup * stride + op + a];
         const double phi_down = state[down * stride + op + a];
         phi_face += 0.5 * scheme_->slope(phi_up - phi_uu, phi_down - phi_up);
-        // Node slopes only where all three nodes are defined.
-        if (valid_[up * n + a] && valid_[upup * n + a] && valid_[down * n + a]) {
+        // The node slope fades out as a neighbouring node empties (its size is untrusted).
+        const double trust = std::min(trust_[upup * n + a], trust_[down * n + a]);
+        if (trust > 0.0) {
           const double xi_up = xi_face;
-          xi_face += 0.5 * scheme_->slope(xi_up - xi_[upup * n + a], xi_[down * n + a] - xi_up);
+          xi_face += 0.5 * trust *
+                     scheme_->slope(xi_up - ratio_[upup * n + a], ratio_[down * n + a] - xi_up);
         }
       }
-      const double f_phi = w * phi_face * inverse_h;
-      const double f_sigma = f_phi * xi_face;
+      // As the upwind node empties the flux blends into first-order fluxes of phi and sigma
+      // themselves, which carry the cell's own sigma/phi whatever it is.
+      const double f_phi = w * (trust_up * phi_face + (1.0 - trust_up) * phi_up) * inverse_h;
+      const double f_sigma =
+          w * (trust_up * phi_face * xi_face + (1.0 - trust_up) * sigma_up) * inverse_h;
       rate[left * stride + op + a] -= f_phi;
       rate[right * stride + op + a] += f_phi;
       rate[left * stride + os + a] -= f_sigma;

@@ -52,17 +52,23 @@ void TransportOperator::add_diffusion_and_sources(std::span<const double> y, con
       rate[right * stride + op + a] -= d_phi;
       rate[left * stride + os + a] += d_sigma;
       rate[right * stride + os + a] -= d_sigma;
-      if (sources && valid_[left * n + a] && valid_[right * n + a]) {
-        // Half of D_f |face gradient of xi_a|^2 goes to each cell (mean over its faces).
-        // A jump of a few ulp is round-off of sigma/phi, not a gradient: it counts as zero,
-        // so a well-mixed state takes the no-source fast path.
-        const double xi_l = xi_[left * n + a];
-        const double xi_r = xi_[right * n + a];
+      if (sources) {
+        // D_f |face gradient of xi_a|^2 weighted by the harmonic mean of the node's weights on
+        // the two sides and by the smaller reliability of the two sizes; half goes to each
+        // cell (the mean over its faces). A jump of a few ulp is round-off of sigma/phi, not a
+        // gradient: it counts as zero, so a well-mixed state takes the no-source fast path.
+        const double trust = std::min(trust_[left * n + a], trust_[right * n + a]);
+        if (trust == 0.0) continue;
+        const double xi_l = ratio_[left * n + a];
+        const double xi_r = ratio_[right * n + a];
         const double jump = xi_r - xi_l;
         if (std::abs(jump) <= kRoundOffJump * std::max(std::abs(xi_l), std::abs(xi_r))) continue;
-        const double g2 = 0.5 * k * jump * jump;
-        chi_[left * n + a] += g2;
-        chi_[right * n + a] += g2;
+        const double phi_l = state[left * stride + op + a];
+        const double phi_r = state[right * stride + op + a];
+        const double weight = trust * 2.0 * phi_l * phi_r / (phi_l + phi_r);
+        const double half = 0.5 * k * jump * jump * weight;
+        chi_[left * n + a] += half;
+        chi_[right * n + a] += half;
       }
     }
   };
@@ -79,43 +85,71 @@ void TransportOperator::add_diffusion_and_sources(std::span<const double> y, con
   if (!sources) return;
 
   for (std::size_t c = 0; c < grid_.cells(); ++c) {
-    const double* phi = state + c * stride + op;
-    double* chi = chi_.data() + c * n;
+    const double* chi = chi_.data() + c * n;
     bool active = false;
-    for (int a = 0; a < n; ++a) {
-      chi[a] *= phi[a];  // chi_a = phi_a * mean of D |face gradient of xi_a|^2
-      active = active || chi[a] > 0.0;
-    }
+    for (int a = 0; a < n; ++a) active = active || chi[a] > 0.0;
     if (!active) {  // nodes equal to all neighbours' nodes: sources are exactly zero
       ++source_stats_.cells_skipped;
       continue;
     }
-    const auto count = static_cast<std::size_t>(n);
-    solver_.compute({phi, count}, {xi_.data() + c * n, count}, {chi, count});
-    switch (solver_.info()) {
-      case pbe::DqmomStatus::solved:
-        ++source_stats_.cells_solved;
-        break;
-      case pbe::DqmomStatus::merged:
-        ++source_stats_.cells_merged;
-        break;
-      case pbe::DqmomStatus::singular:
-        ++source_stats_.cells_singular;
-        continue;
-      case pbe::DqmomStatus::invalid_input:
-        ++source_stats_.cells_invalid;
-        continue;
-    }
-    const auto& c_phi = solver_.c_phi();
-    const auto& c_sigma = solver_.c_sigma();
+    // Nodes whose size is not trusted (weight <= min_weight) stay out of the solve: their
+    // placeholder size could sit next to a real node and make Eq. 5.20 arbitrarily
+    // ill-conditioned. While a node is partly trusted the sources blend the solve with it
+    // (weight = its trust) and without it, so they stay continuous in the state.
+    int with[pbe::kMaxNodes], without[pbe::kMaxNodes];
+    int n_with = 0, n_without = 0;
+    double blend = 1.0;
     for (int a = 0; a < n; ++a) {
-      rate[c * stride + op + a] += c_phi[a];
-      rate[c * stride + os + a] += c_sigma[a];
-      source_stats_.max_abs_c_phi = std::max(source_stats_.max_abs_c_phi, std::abs(c_phi[a]));
-      source_stats_.max_abs_c_sigma = std::max(source_stats_.max_abs_c_sigma, std::abs(c_sigma[a]));
+      const double trust = trust_[c * n + a];
+      if (trust <= 0.0) continue;
+      with[n_with++] = a;
+      if (trust >= 1.0) {
+        without[n_without++] = a;
+      } else {
+        blend = std::min(blend, trust);
+      }
     }
-    source_stats_.max_condition = std::max(source_stats_.max_condition, solver_.condition());
+    add_sources(c, with, n_with, blend, state, rate);
+    if (blend < 1.0) add_sources(c, without, n_without, 1.0 - blend, state, rate);
   }
+}
+
+void TransportOperator::add_sources(std::size_t cell, const int* nodes, int count, double scale,
+                                    const double* state, double* rate) const {
+  if (count < 2) return;  // one node carries no spread: rows k = 0, 1 give zero sources
+  const int n = nodes_;
+  const std::size_t base = cell * layout_.cell_stride;
+  double phi[pbe::kMaxNodes], xi[pbe::kMaxNodes], chi[pbe::kMaxNodes];
+  for (int i = 0; i < count; ++i) {
+    phi[i] = state[base + layout_.offset_phi + nodes[i]];
+    xi[i] = ratio_[cell * n + nodes[i]];
+    chi[i] = chi_[cell * n + nodes[i]];
+  }
+  const auto size = static_cast<std::size_t>(count);
+  solver_.compute({phi, size}, {xi, size}, {chi, size});
+  switch (solver_.info()) {
+    case pbe::DqmomStatus::solved:
+      ++source_stats_.cells_solved;
+      break;
+    case pbe::DqmomStatus::merged:
+      ++source_stats_.cells_merged;
+      break;
+    case pbe::DqmomStatus::singular:
+      ++source_stats_.cells_singular;
+      return;
+    case pbe::DqmomStatus::invalid_input:
+      ++source_stats_.cells_invalid;
+      return;
+  }
+  const auto& c_phi = solver_.c_phi();
+  const auto& c_sigma = solver_.c_sigma();
+  for (int i = 0; i < count; ++i) {
+    rate[base + layout_.offset_phi + nodes[i]] += scale * c_phi[i];
+    rate[base + layout_.offset_sigma + nodes[i]] += scale * c_sigma[i];
+    source_stats_.max_abs_c_phi = std::max(source_stats_.max_abs_c_phi, std::abs(c_phi[i]));
+    source_stats_.max_abs_c_sigma = std::max(source_stats_.max_abs_c_sigma, std::abs(c_sigma[i]));
+  }
+  source_stats_.max_condition = std::max(source_stats_.max_condition, solver_.condition());
 }
 
 }  // namespace polyseg::transport

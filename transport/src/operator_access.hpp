@@ -11,6 +11,17 @@ inline double face_mean(std::span<const double> field, std::size_t left, std::si
   return field.empty() ? 0.0 : 0.5 * (field[left] + field[right]);
 }
 
+/// How far a node's size sigma/phi can be trusted: 0 for phi <= m (the size is mostly the
+/// integration error divided by the weight), 1 for phi >= 2 m, a C1 smoothstep between, so
+/// that rates stay continuous in the state (Newton and the error test need that).
+inline double node_reliability(double phi, double m) {
+  if (m <= 0.0) return phi > 0.0 ? 1.0 : 0.0;
+  const double x = (phi - m) / m;
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  return x * x * (3.0 - 2.0 * x);
+}
+
 /// Cell value of a per-cell field (empty field = 0).
 inline double cell_value(std::span<const double> field, std::size_t cell) {
   return field.empty() ? 0.0 : field[cell];

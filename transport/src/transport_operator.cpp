@@ -40,7 +40,8 @@ TransportOperator::TransportOperator(const Grid& grid, int nodes, StateLayout la
   sin_inclination_ = std::sin(constants_.inclination);
   const std::size_t entries = grid_.cells() * static_cast<std::size_t>(nodes);
   xi_.assign(entries, 0.0);
-  valid_.assign(entries, 0);
+  ratio_.assign(entries, 0.0);
+  trust_.assign(entries, 0.0);
   chi_.assign(entries, 0.0);
   cell_diffusivity_.assign(grid_.cells(), 0.0);
 }
@@ -78,17 +79,15 @@ void TransportOperator::compute_nodes(std::span<const double> y) const {
     double weight_sum = 0.0;
     double sigma_sum = 0.0;
     for (int a = 0; a < n; ++a) {
-      if (phi[a] > min_weight_) {
-        weight_sum += phi[a];
-        sigma_sum += sigma[a];
-      }
+      weight_sum += phi[a];
+      sigma_sum += sigma[a];
     }
     const double mean = weight_sum > 0.0 && sigma_sum > 0.0 ? sigma_sum / weight_sum : 0.0;
-    double* xi = xi_.data() + c * n;
-    unsigned char* valid = valid_.data() + c * n;
     for (int a = 0; a < n; ++a) {
-      valid[a] = phi[a] > min_weight_ ? 1 : 0;
-      xi[a] = valid[a] ? sigma[a] / phi[a] : mean;
+      const std::size_t k = c * n + a;
+      ratio_[k] = phi[a] > min_weight_ ? sigma[a] / phi[a] : mean;
+      trust_[k] = detail::node_reliability(phi[a], min_weight_);
+      xi_[k] = trust_[k] * ratio_[k] + (1.0 - trust_[k]) * mean;
     }
   }
 }
@@ -256,6 +255,24 @@ double TransportOperator::max_stable_diffusion_step(std::span<const double> y,
     }
   }
   return fastest > 0.0 ? 1.0 / fastest : std::numeric_limits<double>::infinity();
+}
+
+void TransportOperator::absolute_tolerances(std::span<double> out, double weight_tolerance,
+                                            double size_scale) const {
+  if (out.size() < layout_.state_size(grid_.cells()))
+    throw std::invalid_argument("TransportOperator::absolute_tolerances: out has " +
+                                std::to_string(out.size()) + " entries; the layout needs " +
+                                std::to_string(layout_.state_size(grid_.cells())));
+  if (!(weight_tolerance >= 0.0) || !(size_scale > 0.0))
+    throw std::invalid_argument(
+        "TransportOperator::absolute_tolerances: weight_tolerance must "
+        "be >= 0 and size_scale > 0");
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    for (int a = 0; a < nodes_; ++a) {
+      out[c * layout_.cell_stride + layout_.offset_phi + a] = weight_tolerance;
+      out[c * layout_.cell_stride + layout_.offset_sigma + a] = weight_tolerance * size_scale;
+    }
+  }
 }
 
 namespace {

@@ -47,11 +47,17 @@ struct IntegratorSettings {
   /// One of integrator_names(): "explicit", "imex", "implicit" (adaptive), "explicit-euler",
   /// "ssp-rk3", "imex-euler", "implicit-euler", "fixed-imex" (fixed step).
   std::string method = "imex";
-  double relative_tolerance = 1e-6;   ///< adaptive methods only
-  double absolute_tolerance = 1e-10;  ///< adaptive methods only
-  double fixed_step = 0.0;            ///< > 0: fixed step size (required by the fixed-step methods)
-  double max_step = 0.0;              ///< 0 = unlimited (adaptive methods)
-  long max_steps = 1000000;           ///< per advance() call
+  /// Error-test tolerances of the adaptive methods; they also set the Newton convergence test
+  /// of every implicit method.
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-10;
+  /// Per-component absolute tolerances (size of the system), replacing absolute_tolerance
+  /// when not empty: use it when components carry different units (e.g. weights and
+  /// weighted nodes [m]).
+  std::vector<double> absolute_tolerances;
+  double fixed_step = 0.0;   ///< > 0: fixed step size (required by the fixed-step methods)
+  double max_step = 0.0;     ///< 0 = unlimited (adaptive methods)
+  long max_steps = 1000000;  ///< per advance() call
 };
 
 struct IntegratorStats {

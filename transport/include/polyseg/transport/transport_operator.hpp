@@ -24,15 +24,24 @@
 //  - Diffusion: F = -D_f (q_R - q_L)/h for phi_a and sigma_a, D_f = (D_L + D_R)/2 with D
 //    from the Diffusivity on each cell's state; walls: zero flux.
 //  - Sources (dqmom_sources = true, D not identically zero): per cell
-//      chi_a = phi_a * 1/2 sum_faces D_f (xi_a,nb - xi_a)^2 / h_f^2,
-//    the mean over the cell's faces of D |face gradient of xi_a|^2 (wall faces contribute 0,
-//    consistent with the zero diffusive flux there), second-order accurate for
-//    D phi_a |grad xi_a|^2 (Eq. 5.22). A face term needs phi_a > min_weight on both sides.
-//    psi_a (Eq. 5.24) is not needed: sigma, not xi, is transported. Fast path: a cell whose
-//    chi_a are all zero (nodes equal to the neighbours' nodes, e.g. a well-mixed state; node
-//    jumps within 4 ulp count as equal, being round-off of sigma/phi) has exactly zero
-//    sources and no solve. Rows k = 0, 1 of Eq. 5.20 give sum_a c^phi_a =
-//    sum_a c^sigma_a = 0, so M0 and M1 stay conserved.
+//      chi_a = 1/2 sum_faces D_f (xi_a,nb - xi_a)^2 / h_f^2 * H(phi_a, phi_a,nb),
+//    H the harmonic mean 2 p q/(p + q): the mean over the cell's faces of D phi_a |face
+//    gradient of xi_a|^2 (wall faces contribute 0, consistent with the zero diffusive flux
+//    there), second-order accurate for D phi_a |grad xi_a|^2 (Eq. 5.22) because the two
+//    faces' first-order terms cancel. The harmonic mean (~ twice the smaller weight) keeps a
+//    nearly empty neighbour, whose node sigma/phi carries the integration error divided by
+//    its weight, from generating spurious sources in a full cell. A face term needs
+//    phi_a > min_weight on both sides. psi_a (Eq. 5.24) is not needed: sigma, not xi, is
+//    transported. Fast path: a cell whose chi_a are all zero (nodes equal to the
+//    neighbours' nodes, e.g. a well-mixed state; node jumps within 4 ulp count as equal,
+//    being round-off of sigma/phi) has exactly zero sources and no solve. Rows k = 0, 1 of
+//    Eq. 5.20 give sum_a c^phi_a = sum_a c^sigma_a = 0, so M0 and M1 stay conserved.
+//  - Untrusted nodes: the size sigma/phi of a node is trusted fully for phi >= 2 min_weight,
+//    not at all for phi <= min_weight, with a C1 ramp between (so rates stay continuous, as
+//    Newton and the error test need). Untrusted sizes get no reconstruction slope (fluxes
+//    blend into first-order fluxes of phi and sigma themselves), no chi, and no place in the
+//    DQMOM solve (the cell solves with and without a partly trusted node and blends the two
+//    by its trust). Closures see the blend trust * sigma/phi + (1 - trust) * M1/M0.
 //  - Class mode (dqmom_sources = false): n fixed classes, no sources. sigma_a is still
 //    transported (uniform layout) and stays xi_a phi_a to round-off when the classes start
 //    with uniform sizes, because every flux of sigma_a is xi_a times that of phi_a.
@@ -55,6 +64,7 @@
 namespace polyseg::transport {
 
 /// Outcome of the last add_diffusion_and_sources() call's per-cell DQMOM solves.
+/// Counts are of solves: a cell with a partly trusted node solves twice (see above).
 struct SourceStats {
   long cells_skipped = 0;   ///< all chi_a = 0: sources exactly zero, no solve
   long cells_solved = 0;    ///< DqmomStatus::solved
@@ -83,12 +93,17 @@ struct Bandwidth {
 class TransportOperator {
  public:
   /// Throws std::invalid_argument unless 1 <= nodes <= pbe::kMaxNodes, the layout fits, the
-  /// plug-ins are non-null and the constants are valid.
+  /// plug-ins are non-null and the constants are valid. A node whose weight is <= min_weight
+  /// has no size (sigma/phi would be the integration error divided by the weight): it is
+  /// fluxed first order and takes no part in node gradients. Keep min_weight >= ~100 times
+  /// the integrator's absolute tolerance on the weights (see absolute_tolerances()): on the
+  /// periodic chute (nz = 150, imex, rtol 1e-4, weight tolerance 1e-10) min_weight = 1e-10
+  /// let error-dominated nodes generate sources and took 5x the steps of 1e-8.
   TransportOperator(const Grid& grid, int nodes, StateLayout layout,
                     std::unique_ptr<AdvectionScheme> scheme,
                     std::unique_ptr<SegregationVelocity> segregation,
                     std::unique_ptr<Diffusivity> diffusivity, PhysicalConstants constants,
-                    bool dqmom_sources, double min_weight = 1e-12);
+                    bool dqmom_sources, double min_weight = 1e-8);
 
   /// ydot += -div(advective fluxes) for phi and sigma.
   void add_advection(std::span<const double> y, const FlowFields& flow,
@@ -109,6 +124,11 @@ class TransportOperator {
   /// Projects phi_a < 0 to 0 (sigma_a = 0 there) and nodes outside [xi_min, xi_max] onto
   /// the range (sigma_a = phi_a xi), and reports what it changed.
   ClipReport clip(std::span<double> y, double xi_min, double xi_max) const;
+
+  /// Per-component absolute tolerances for an integrator: weight_tolerance on each phi_a and
+  /// weight_tolerance * size_scale on each sigma_a (sigma carries the node's unit, so a
+  /// common tolerance would let its relative error grow as 1/xi); other entries untouched.
+  void absolute_tolerances(std::span<double> out, double weight_tolerance, double size_scale) const;
 
   /// Jacobian bands (nx = 1: the z stencil; nx > 1 the periodic x coupling spans the state).
   Bandwidth advection_bandwidth() const;
@@ -134,6 +154,8 @@ class TransportOperator {
   void face_velocities(std::span<const double> y, const FlowFields& flow, std::size_t left,
                        std::size_t right, bool z_face, double bulk, double* velocity) const;
   void compute_cell_diffusivity(std::span<const double> y, const FlowFields& flow) const;
+  void add_sources(std::size_t cell, const int* nodes, int count, double scale, const double* state,
+                   double* rate) const;
 
   Grid grid_;
   int nodes_;
@@ -147,9 +169,11 @@ class TransportOperator {
   double cos_inclination_ = 1.0;
   double sin_inclination_ = 0.0;
 
-  // Scratch (sized once): nodes per cell, validity, diffusivity, chi.
+  // Scratch (sized once), per (cell, node): sigma/phi (the cell mean where phi <= min_weight),
+  // its reliability in [0, 1], and the blended size closures see; per cell: D; chi.
   mutable std::vector<double> xi_;
-  mutable std::vector<unsigned char> valid_;
+  mutable std::vector<double> ratio_;
+  mutable std::vector<double> trust_;
   mutable std::vector<double> cell_diffusivity_;
   mutable std::vector<double> chi_;
   mutable pbe::DqmomSolver solver_;
