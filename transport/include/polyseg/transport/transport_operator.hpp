@@ -12,15 +12,14 @@
 // thread. Flow fields are per cell (see state.hpp).
 //
 // Discretisation (uniform cells, face f between cells L and R, h = dx or dz):
-//  - Nodes: xi_a = sigma_a/phi_a where phi_a > min_weight, else the cell's M1/M0.
+//  - Nodes: xi_a = sigma_a/phi_a, trusted as described under "Untrusted nodes" below.
 //  - Advective flux of node a: w = v_b,f + v_s,a,f with v_b,f the mean of the two cell
 //    values and v_s,a,f the closure evaluated on the FACE state (mean of phi and of sigma of
 //    L and R, shear rate and pressure averaged). On that face state sum_a phi_a v_s,a = 0
 //    for Marks, but the fluxes use the upwind phi_a of each node, so the local M0 is not
 //    kept (max_local_m0_deviation() reports it); totals are conserved exactly.
 //    Upwind-side reconstruction (AdvectionScheme) of phi_a and xi_a: F_phi = w phi_f,
-//    F_sigma = w phi_f xi_f. An undefined upwind node (phi_a <= min_weight, or negative)
-//    is fluxed first order as w phi_a, w sigma_a. Walls: zero flux. nx = 1: no x faces.
+//    F_sigma = w phi_f xi_f. Walls: zero flux. nx = 1: no x faces are visited.
 //  - Diffusion: F = -D_f (q_R - q_L)/h for phi_a and sigma_a, D_f = (D_L + D_R)/2 with D
 //    from the Diffusivity on each cell's state; walls: zero flux.
 //  - Sources (dqmom_sources = true, D not identically zero): per cell
@@ -30,9 +29,9 @@
 //    there), second-order accurate for D phi_a |grad xi_a|^2 (Eq. 5.22) because the two
 //    faces' first-order terms cancel. The harmonic mean (~ twice the smaller weight) keeps a
 //    nearly empty neighbour, whose node sigma/phi carries the integration error divided by
-//    its weight, from generating spurious sources in a full cell. A face term needs
-//    phi_a > min_weight on both sides. psi_a (Eq. 5.24) is not needed: sigma, not xi, is
-//    transported. Fast path: a cell whose chi_a are all zero (nodes equal to the
+//    its weight, from generating spurious sources in a full cell; each face term is also
+//    scaled by the smaller trust of its two sizes. psi_a (Eq. 5.24) is not needed: sigma,
+//    not xi, is transported. Fast path: a cell whose chi_a are all zero (nodes equal to the
 //    neighbours' nodes, e.g. a well-mixed state; node jumps within 4 ulp count as equal,
 //    being round-off of sigma/phi) has exactly zero sources and no solve. Rows k = 0, 1 of
 //    Eq. 5.20 give sum_a c^phi_a = sum_a c^sigma_a = 0, so M0 and M1 stay conserved.
@@ -63,8 +62,10 @@
 
 namespace polyseg::transport {
 
-/// Outcome of the last add_diffusion_and_sources() call's per-cell DQMOM solves.
-/// Counts are of solves: a cell with a partly trusted node solves twice (see above).
+/// Outcome of the last add_diffusion_and_sources() call's per-cell DQMOM solves (inside an
+/// integrator that may be a Newton or Jacobian evaluation: call it once more on the
+/// accepted state to report). Counts are of solves: a cell with a partly trusted node solves
+/// twice (see above).
 struct SourceStats {
   long cells_skipped = 0;   ///< all chi_a = 0: sources exactly zero, no solve
   long cells_solved = 0;    ///< DqmomStatus::solved
