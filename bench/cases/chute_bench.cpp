@@ -20,11 +20,8 @@ void default_scene(benchmark::State& state) {
   polyseg::integrators::IntegratorStats stats;
   for (auto _ : state) {
     polyseg::cases::ChuteModel model(scene);
-    polyseg::integrators::IntegratorSettings settings;
-    settings.method = scene.numerics.integrator;
-    settings.relative_tolerance = scene.numerics.relative_tolerance;
-    settings.absolute_tolerance = scene.numerics.absolute_tolerance;
-    auto integrator = polyseg::integrators::make_integrator(settings, model.ode_system());
+    auto integrator =
+        polyseg::integrators::make_integrator(model.integrator_settings(), model.ode_system());
     std::vector<double> y = model.initial_state();
     integrator->reset(0.0, y);
     integrator->advance(scene.output.end_time, y);

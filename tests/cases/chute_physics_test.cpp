@@ -30,13 +30,7 @@ cases::Scene scene_of(const std::string& file, std::vector<std::string> override
 
 /// Integrates a model to `end_time` with the scene's integrator; returns the state.
 std::vector<double> integrate(cases::ChuteModel& model, double end_time) {
-  const cases::NumericsSpec& numerics = model.scene().numerics;
-  integrators::IntegratorSettings settings;
-  settings.method = numerics.integrator;
-  settings.relative_tolerance = numerics.relative_tolerance;
-  settings.absolute_tolerance = numerics.absolute_tolerance;
-  settings.fixed_step = numerics.fixed_step;
-  auto integrator = integrators::make_integrator(settings, model.ode_system());
+  auto integrator = integrators::make_integrator(model.integrator_settings(), model.ode_system());
   std::vector<double> y = model.initial_state();
   integrator->reset(0.0, y);
   integrator->advance(end_time, y);
@@ -223,7 +217,7 @@ TEST(ChutePhysics, StratifiedStartActivatesTheSourcesAndConservesM0M1) {
   cases::ChuteModel model(scene_of("stratified_chute.toml", kShort));
   std::vector<double> y0 = model.initial_state();
   std::vector<double> y = integrate(model, 0.5);
-  transport::SourceStats stats = model.source_stats();
+  transport::SourceStats stats = model.source_stats(y);
   EXPECT_GT(stats.cells_solved + stats.cells_merged, 0);
   EXPECT_GT(stats.max_abs_c_phi, 0.0);
   EXPECT_LT(relative_change(model.total_moment(y, 0), model.total_moment(y0, 0)), 1e-12);
@@ -235,12 +229,15 @@ TEST(ChutePhysics, TransientFlowReachesTheFullyDevelopedProfile) {
   // momentum solve from rest must settle on mode (a)'s profile for that d(z).
   std::vector<double> max_difference;
   for (int nz : {20, 40, 80}) {
-    std::vector<std::string> settings = {"geometry.cells_z=" + std::to_string(nz),
-                                         "segregation.type=\"none\"",
-                                         "diffusivity.type=\"none\"",
-                                         "output.end_time=80",
-                                         "numerics.relative_tolerance=1e-8",
-                                         "numerics.absolute_tolerance=1e-12"};
+    std::vector<std::string> settings = {
+        "geometry.cells_z=" + std::to_string(nz), "segregation.type=\"none\"",
+        "diffusivity.type=\"none\"", "output.end_time=80",
+        "flow.rheology.regularisation_shear_rate=1e-3",
+        // Without a step limit the adaptive IMEX steps grow
+        // so long near the steady state that local wiggles
+        // of ~1e-4 u_surface appear (measured; see issue 4).
+        "numerics.max_step=0.1", "numerics.relative_tolerance=1e-8",
+        "numerics.absolute_tolerance=1e-12"};
     cases::Scene transient_scene = scene_of("stratified_chute.toml", settings);
     transient_scene.segregation.parameters.clear();
     transient_scene.diffusivity.parameters.clear();

@@ -31,6 +31,12 @@ transport::ClosureParameters closure_parameters(const ClosureSpec& spec) {
   return parameters;
 }
 
+/// Below this weight a node's size sigma/phi is integration noise and takes no part in the
+/// sources: it must exceed the weight tolerance by about two orders (transport_operator.hpp).
+double min_weight(const Scene& scene) {
+  return std::max(1e-8, 100.0 * scene.numerics.absolute_tolerance);
+}
+
 }  // namespace
 
 ChuteModel::ChuteModel(const Scene& scene)
@@ -45,7 +51,8 @@ ChuteModel::ChuteModel(const Scene& scene)
       mean_diameter_(cells_),
       shear_rate_(cells_),
       velocity_x_(cells_),
-      pressure_(cells_) {
+      pressure_(cells_),
+      scratch_(state_size()) {
   const Geometry& g = scene.geometry;
   column_ = {g.cells_z,
              g.depth,
@@ -97,7 +104,7 @@ ChuteModel::ChuteModel(const Scene& scene)
   }
   transport_ = std::make_unique<transport::TransportOperator>(
       grid, nodes_, layout, std::move(scheme), std::move(segregation), std::move(diffusivity),
-      constants, scene.psd.mode == PsdMode::dqmom);
+      constants, scene.psd.mode == PsdMode::dqmom, min_weight(scene));
 }
 
 std::vector<double> ChuteModel::initial_state() const {
@@ -281,6 +288,24 @@ double ChuteModel::total_moment(std::span<const double> y, int k) const {
     }
   }
   return total / cells_;
+}
+
+integrators::IntegratorSettings ChuteModel::integrator_settings() const {
+  integrators::IntegratorSettings settings;
+  settings.method = scene_.numerics.integrator;
+  settings.relative_tolerance = scene_.numerics.relative_tolerance;
+  settings.absolute_tolerance = scene_.numerics.absolute_tolerance;
+  settings.fixed_step = scene_.numerics.fixed_step;
+  settings.max_step = scene_.numerics.max_step;
+  settings.absolute_tolerances.assign(state_size(), scene_.numerics.absolute_tolerance);
+  transport_->absolute_tolerances(settings.absolute_tolerances, scene_.numerics.absolute_tolerance,
+                                  size_max_);
+  return settings;
+}
+
+transport::SourceStats ChuteModel::source_stats(std::span<const double> y) const {
+  implicit_rhs(y, scratch_);
+  return transport_->last_source_stats();
 }
 
 transport::ClipReport ChuteModel::clip(std::span<double> y) const {

@@ -364,12 +364,7 @@ RunSummary run_scene(const RunOptions& options) {
   summary.max_node = -std::numeric_limits<double>::infinity();
   record_extremes(model, y, summary);
 
-  integrators::IntegratorSettings settings;
-  settings.method = scene.numerics.integrator;
-  settings.relative_tolerance = scene.numerics.relative_tolerance;
-  settings.absolute_tolerance = scene.numerics.absolute_tolerance;
-  settings.fixed_step = scene.numerics.fixed_step;
-  settings.max_step = scene.numerics.max_step;
+  integrators::IntegratorSettings settings = model.integrator_settings();
   integrators::OdeSystem system = model.ode_system();
   integrators::IntegratorStats finished;  // statistics of integrators already replaced
   std::unique_ptr<integrators::Integrator> integrator;
@@ -391,9 +386,10 @@ RunSummary run_scene(const RunOptions& options) {
 
   const double interval = scene.output.interval;
   const long last_index = std::lround(scene.output.end_time / interval);
-  const long checkpoint_every = scene.output.checkpoint_interval > 0.0
-                                    ? std::lround(scene.output.checkpoint_interval / interval)
-                                    : 0;
+  const long checkpoint_every =
+      scene.output.checkpoint_interval > 0.0
+          ? std::max(1L, std::lround(scene.output.checkpoint_interval / interval))
+          : 0;
   ProgressBar progress(time, scene.output.end_time, options.progress);
   auto wall_start = std::chrono::steady_clock::now();
   long base_steps = summary.steps;
@@ -420,7 +416,7 @@ RunSummary run_scene(const RunOptions& options) {
       integrator->reset(time, y);
     }
     record_extremes(model, y, summary);
-    transport::SourceStats sources = model.source_stats();
+    transport::SourceStats sources = model.source_stats(y);
     summary.merged_source_cells += sources.cells_merged;
     summary.singular_source_cells += sources.cells_singular;
     summary.steps = base_steps + finished.steps + integrator->stats().steps;

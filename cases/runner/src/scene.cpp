@@ -231,12 +231,6 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
                          Range{0.0, scene.output.end_time, false, true});
   scene.output.checkpoint_interval =
       output.quantity_or("checkpoint_interval", 0.0, Quantity::time, Range::non_negative());
-  if (scene.output.checkpoint_interval > 0.0) {
-    double ratio = scene.output.checkpoint_interval / scene.output.interval;
-    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
-      output.fail("checkpoint_interval", "must be a whole multiple of output.interval");
-    }
-  }
   scene.output.vtk = output.boolean_or("vtk", true);
   double h = scene.geometry.depth;
   if (output.has("layers")) {

@@ -47,13 +47,17 @@ class ChuteModel {
   double largest_size() const { return size_max_; }
 
   integrators::OdeSystem ode_system();
+  /// The scene's integrator settings. numerics.absolute_tolerance applies to the weights;
+  /// the weighted nodes get it times the largest initial size [m] and the velocity times
+  /// 1 m/s, so that every component is controlled in its own unit.
+  integrators::IntegratorSettings integrator_settings() const;
   void fields(std::span<const double> y, CellFields& out) const;
   /// Sum over cells of M_k (cell volume weighted) for the conservation checks.
   double total_moment(std::span<const double> y, int k) const;
   /// Projects negative weights and out-of-range nodes back and counts them.
   transport::ClipReport clip(std::span<double> y) const;
-  /// Last DQMOM source statistics of the transport operator.
-  transport::SourceStats source_stats() const { return transport_->last_source_stats(); }
+  /// DQMOM source statistics of state y (the per-cell solve outcomes).
+  transport::SourceStats source_stats(std::span<const double> y) const;
 
  private:
   void update_flow(std::span<const double> y) const;
@@ -70,7 +74,7 @@ class ChuteModel {
   rheology::MuIParameters mu_i_;
   std::unique_ptr<transport::TransportOperator> transport_;
   std::optional<rheology::MomentumOperator> momentum_;
-  mutable std::vector<double> mean_diameter_, shear_rate_, velocity_x_, pressure_;
+  mutable std::vector<double> mean_diameter_, shear_rate_, velocity_x_, pressure_, scratch_;
 };
 
 }  // namespace polyseg::cases
