@@ -2,7 +2,8 @@
 # Installs PolySeg's build and run dependencies from Debian's packages (as root).
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libfftw3-dev libgtest-dev
-  libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev python3 python3-matplotlib)
+  libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev python3 python3-matplotlib
+  python3-numpy liggghts)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
