@@ -12,5 +12,6 @@ if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq "${missing[@]}"
+  # No recommends: liggghts would pull in ParaView; mpi-default-bin (a dependency) suffices.
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
