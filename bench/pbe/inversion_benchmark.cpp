@@ -39,14 +39,17 @@ void BM_InvertWheeler(benchmark::State& state) {
 BENCHMARK(BM_InvertProductDifference)->DenseRange(1, 10);
 BENCHMARK(BM_InvertWheeler)->DenseRange(1, 10);
 
-/// The Golub-Welsch step alone on the Laguerre(3) Jacobi matrix: the hot path (closed form for
-/// n = 2, first-row QL) against Eigen's SelfAdjointEigenSolver::computeFromTridiagonal.
+/// The Golub-Welsch step alone on the Jacobi matrix of Gamma(4, 1) in the inverter's scaled
+/// coordinate (Laguerre recurrence a_k = 2k + 4, b_k = k (k + 3), centred on the mean 4 and
+/// divided by the standard deviation 2): the hot path (closed form for n = 2, bracketed root
+/// finding for n = 3, 4, first-row QL beyond), first-row QL alone, and Eigen's
+/// SelfAdjointEigenSolver::computeFromTridiagonal.
 void golub_welsch(benchmark::State& state, polyseg::pbe::detail::JacobiEigenPath path) {
   const int n = static_cast<int>(state.range(0));
   double a[polyseg::pbe::kMaxNodes + 1], b[polyseg::pbe::kMaxNodes + 1];
   for (int k = 0; k < n; ++k) {
-    a[k] = 2 * k + 4;
-    b[k] = k * (k + 3.0);
+    a[k] = (2 * k + 4 - 4) / 2.0;
+    b[k] = k * (k + 3.0) / 4.0;
   }
   double nodes[polyseg::pbe::kMaxNodes], weights[polyseg::pbe::kMaxNodes];
   for (auto _ : state) {
@@ -60,10 +63,14 @@ void golub_welsch(benchmark::State& state, polyseg::pbe::detail::JacobiEigenPath
 void BM_GolubWelschFast(benchmark::State& state) {
   golub_welsch(state, polyseg::pbe::detail::JacobiEigenPath::fast);
 }
+void BM_GolubWelschQl(benchmark::State& state) {
+  golub_welsch(state, polyseg::pbe::detail::JacobiEigenPath::ql);
+}
 void BM_GolubWelschEigen(benchmark::State& state) {
   golub_welsch(state, polyseg::pbe::detail::JacobiEigenPath::eigen);
 }
-BENCHMARK(BM_GolubWelschFast)->Arg(2)->Arg(4)->Arg(8);
+BENCHMARK(BM_GolubWelschFast)->Arg(2)->Arg(3)->Arg(4)->Arg(8);
+BENCHMARK(BM_GolubWelschQl)->Arg(3)->Arg(4)->Arg(8);
 BENCHMARK(BM_GolubWelschEigen)->Arg(2)->Arg(4)->Arg(8);
 
 }  // namespace

@@ -1,13 +1,14 @@
 // Golub-Welsch: Gauss nodes and weights from the Jacobi matrix of the recurrence.
 //
-// The hot path (JacobiEigenPath::fast) runs the implicit QL iteration with Wilkinson shifts
-// (EISPACK imtql2, as in Golub & Welsch 1969) and rotates only the first row of the
-// eigenvector matrix: O(n) work per rotation instead of O(n^2) for Eigen's
+// The hot path (JacobiEigenPath::fast): n = 2 in closed form; n = 3, 4 by bracketed root
+// finding on the characteristic polynomial (few_node_gauss.cpp), which certifies its result
+// and otherwise hands over to QL; n >= 5 the implicit QL iteration with Wilkinson shifts
+// (EISPACK imtql2, as in Golub & Welsch 1969) rotating only the first row of the eigenvector
+// matrix: O(n) work per rotation instead of O(n^2) for Eigen's
 // SelfAdjointEigenSolver::computeFromTridiagonal, which stays as the reference path
-// (JacobiEigenPath::eigen); the tests check the two against each other. Measured (n = 4):
-// 1.5x faster than the Eigen solver (406 vs 614 ns). (Christoffel-number weights after a
-// square-root-free QL were 20% faster still but lose all accuracy when an off-diagonal b_k is tiny;
-// rejected.)
+// (JacobiEigenPath::eigen); the tests check the paths against each other and against a
+// long-double solve. (Forward Christoffel-number weights after a square-root-free QL lose all
+// accuracy when an off-diagonal b_k is tiny; few_node_gauss uses the twisted form instead.)
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
@@ -138,6 +139,8 @@ bool gauss_from_jacobi(const double* a, const double* b, int n, double* nodes, d
     two_node_gauss(a[0], a[1], b[1], nodes, weights);
     return true;
   }
+  if (path == JacobiEigenPath::fast && n <= 4 && few_node_gauss(a, b, n, nodes, weights))
+    return true;
   return first_row_ql_gauss(a, b, n, nodes, weights);
 }
 

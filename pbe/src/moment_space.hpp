@@ -76,15 +76,22 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
 /// Relative size below which a product-difference zeta_j counts as a breakdown.
 inline constexpr double kProductDifferenceBreakdown = 1e-8;
 
-/// fast: closed form for n == 2, first-row implicit QL for n >= 3 (the hot path);
+/// fast: closed form for n == 2, bracketed root finding (few_node_gauss) for n = 3, 4 with
+/// first-row implicit QL where that is not certified, QL for n >= 5 (the hot path);
+/// ql: closed form for n == 2, first-row implicit QL for n >= 3;
 /// eigen: Eigen's SelfAdjointEigenSolver::computeFromTridiagonal (the reference path).
-enum class JacobiEigenPath { fast, eigen };
+enum class JacobiEigenPath { fast, ql, eigen };
 
 /// Golub-Welsch for the symmetric tridiagonal matrix diag(a), offdiag(sqrt(b_1..b_{n-1})):
 /// nodes ascending, weights (squared first eigenvector components) summing to one.
 /// Returns false if the iteration did not converge.
 bool gauss_from_jacobi(const double* a, const double* b, int n, double* nodes, double* weights,
                        JacobiEigenPath path = JacobiEigenPath::fast);
+
+/// Gauss rule of the n x n Jacobi matrix for n = 3, 4 by bracketed root finding on its
+/// characteristic polynomial (few_node_gauss.cpp). Returns false, with nodes/weights
+/// unspecified, when the result is not certified to QL accuracy (then use QL) or n is not 3, 4.
+bool few_node_gauss(const double* a, const double* b, int n, double* nodes, double* weights);
 
 /// First k in [from, count) where eta_k differs from sum_a w_a eta_a^k by more than
 /// `tolerance` max(1, sum_a w_a |eta_a|^k); -1 if none. deviation = the relative difference.
