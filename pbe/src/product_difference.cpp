@@ -63,18 +63,17 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
   p0[1] = previous[0];
   sigma[0] = sigma[1] = 1.0;
   for (int j = 2; j <= count; ++j) {
-    for (int i = 0; i <= count - j; ++i)
-      current[i] = previous[0] * older[i + 1] - older[0] * previous[i + 1];
-    const double bracket = current[0];
+    const double bracket = previous[0] * older[1] - older[0] * previous[1];
     const int index = j - 1;  // zeta_index is now available
     zeta[index] = bracket / (p0[j - 1] * p0[j - 2]);
-    sigma[j] = 1.0;
-    if (bracket != 0.0) {
-      const int exponent = binary_exponent(bracket);
-      sigma[j] = power_of_two(exponent);
-      const double inverse = power_of_two(-exponent);
-      for (int i = 0; i <= count - j; ++i) current[i] *= inverse;
-    }
+    // The scale is folded into the two multipliers (exact: a power of two), one pass per column.
+    const int exponent = bracket != 0.0 ? binary_exponent(bracket) : 0;
+    sigma[j] = power_of_two(exponent);
+    const double inverse = power_of_two(-exponent);
+    const double head = previous[0] * inverse, older_head = older[0] * inverse;
+    current[0] = bracket * inverse;
+    for (int i = 1; i <= count - j; ++i)
+      current[i] = head * older[i + 1] - older_head * previous[i + 1];
     p0[j] = current[0];
     // (For an even index, b_k and a vanishing zeta_2k-1 are examined first, below.)
     if (index % 2 == 1 && !std::isfinite(zeta[index])) {
