@@ -65,6 +65,58 @@ bool QuadratureInverter::two_node_wheeler(std::span<const double> moments) {
   return true;
 }
 
+bool QuadratureInverter::two_node_product_difference(std::span<const double> moments) {
+  // The general product-difference path for n = 2 and interior moments with its loops written
+  // out: locate_moments and scale_moments (same operations in the same order), the closed-form
+  // recurrence of product_difference_recurrence for four moments, the 2 x 2 Golub-Welsch
+  // closed form and the same mapping back; the results are identical to the general path's.
+  const double mass = moments[0];
+  const double inv_mass = 1.0 / mass;
+  const double mean = moments[1] * inv_mass;
+  const double mean_square = moments[2] * inv_mass;
+  const double variance = std::fma(-mean, mean, mean_square);
+  if (!(variance > boundary_tolerance_ * mean_square)) return false;
+  const double spread = std::sqrt(variance);
+  double shift = mean - kProductDifferenceOrigin * spread;
+  if (mean > 0.0 && shift < 0.0) shift = 0.0;
+  // eta_k = sum_j C(k, j) r_j (-c)^(k-j), r_j = m_j / (M_0 s^j), c = shift / s.
+  const double inv_scale = 1.0 / spread;
+  const double minus_c = -shift * inv_scale;
+  const double power1 = inv_mass * inv_scale, power2 = power1 * inv_scale;
+  const double power3 = power2 * inv_scale;
+  const double raw1 = moments[1] * power1, raw2 = moments[2] * power2;
+  const double raw3 = moments[3] * power3;
+  const double c2 = minus_c * minus_c, c3 = c2 * minus_c;
+  detail::ScaledMoments scaled;
+  scaled.count = 4;
+  scaled.mass = mass;
+  scaled.shift = shift;
+  scaled.scale = spread;
+  scaled.eta[0] = 1.0;
+  scaled.eta[1] = shift == mean ? 0.0 : minus_c + raw1;
+  scaled.eta[2] = (c2 + 2.0 * raw1 * minus_c) + raw2;
+  scaled.eta[3] = ((c3 + 3.0 * raw1 * c2) + 3.0 * raw2 * minus_c) + raw3;
+  detail::Recurrence recurrence;
+  detail::product_difference_recurrence(scaled, boundary_tolerance_, recurrence);
+  if (recurrence.nodes != 2 || recurrence.stop_index >= 0 || recurrence.breakdown_index >= 0)
+    return false;
+  double eta_nodes[2], eta_weights[2];
+  detail::gauss_from_jacobi(recurrence.a.data(), recurrence.b.data(), 2, eta_nodes, eta_weights);
+  nodes_.resize(2);
+  weights_.resize(2);
+  jacobi_diagonal_.resize(2);
+  jacobi_offdiagonal_.resize(1);
+  for (int a = 0; a < 2; ++a) {
+    nodes_[a] = shift + spread * eta_nodes[a];
+    weights_[a] = mass * eta_weights[a];
+    jacobi_diagonal_[a] = shift + spread * recurrence.a[a];
+  }
+  jacobi_offdiagonal_[0] = spread * std::sqrt(recurrence.b[1]);
+  if (!nodes_.allFinite() || !weights_.allFinite()) return false;
+  status_ = InversionStatus::success;
+  return true;
+}
+
 QuadratureInverter& QuadratureInverter::compute(std::span<const double> moments, int nodes) {
   requested_ = nodes;
   nodes_.resize(0);
@@ -120,7 +172,9 @@ QuadratureInverter& QuadratureInverter::compute(std::span<const double> moments,
     status_ = InversionStatus::success;
     return *this;
   }
-  if (method_ == InversionMethod::wheeler && nodes == 2 && two_node_wheeler(moments)) return *this;
+  if (nodes == 2 && (method_ == InversionMethod::wheeler ? two_node_wheeler(moments)
+                                                         : two_node_product_difference(moments)))
+    return *this;
 
   const detail::MomentLocation location =
       detail::locate_moments(moments, count, boundary_tolerance_);

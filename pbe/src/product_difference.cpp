@@ -26,11 +26,42 @@ double power_of_two(int e) {
   return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52);
 }
 
+/// Two nodes (count = 4) in closed form, for interior moments: with eta_0 = 1,
+/// zeta_1 = eta_1, B_3 = P(0,3) = eta_2 - eta_1^2, C = eta_1 eta_2 - eta_3,
+/// B_4 = P(0,4) = -(B_3 eta_2 + eta_1 C), zeta_2 = B_3 / eta_1, zeta_3 = B_4 / (B_3 eta_1):
+/// a_0 = zeta_1, b_1 = B_3, a_1 = zeta_2 + zeta_3. The operations are those of the general
+/// loop in the same order (its power-of-two scaling is exact), so the results are identical.
+/// False (nothing written) when a coefficient is at the boundary or breaks down, or a value
+/// is not finite: the general loop then reports it.
+bool two_node_product_difference(const ScaledMoments& moments, double tolerance, Recurrence& out) {
+  const double eta1 = moments.eta[1], eta2 = moments.eta[2], eta3 = moments.eta[3];
+  const double b1 = eta2 - eta1 * eta1;
+  if (!(b1 > tolerance) || !(std::abs(eta1) > kProductDifferenceBreakdown)) return false;
+  const double zeta2 = b1 / eta1;
+  const double c = eta1 * eta2 - eta3;
+  const double b4 = -(b1 * eta2) - eta1 * c;
+  const double zeta3 = b4 / (b1 * eta1);
+  const double a1 = zeta2 + zeta3;
+  if (!std::isfinite(eta1) || !std::isfinite(zeta2) || !std::isfinite(a1)) return false;
+  out.nodes = 2;
+  out.b_count = 2;
+  out.a[0] = eta1;
+  out.a[1] = a1;
+  out.b[0] = moments.eta[0];
+  out.b[1] = b1;
+  out.stop_index = -1;
+  out.stop_value = 0.0;
+  out.breakdown_index = -1;
+  out.breakdown_value = 0.0;
+  return true;
+}
+
 }  // namespace
 
 void product_difference_recurrence(const ScaledMoments& moments, double tolerance,
                                    Recurrence& out) {
   const int count = moments.count;
+  if (count == 4 && two_node_product_difference(moments, tolerance, out)) return;
   out.nodes = 0;
   out.b_count = 1;
   out.b[0] = moments.eta[0];

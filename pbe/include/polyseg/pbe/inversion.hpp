@@ -11,10 +11,12 @@
 // support, so its shift is mean - 2 sd, but not below xi = 0 when the mean is positive (a
 // PSD); a vanishing continued-fraction coefficient is reported as non_realizable ("breaks
 // down"). Its P-matrix columns are rescaled by powers of two (exact) against under/overflow.
-// n = 1 (both methods) and n = 2 (Wheeler, interior moments) run closed forms of the same
-// recurrence. The accuracy reached vs n is measured in docs/pbe.md: Wheeler is within a
-// small factor of the error that the rounding of double moments alone causes;
-// product-difference loses accuracy faster.
+// n = 1 and n = 2 (interior moments) run closed forms of the same recurrences (Wheeler in the
+// original coordinates, product-difference in its scaled coordinate with results identical to
+// its general path); n = 3, 4 find the Gauss nodes by bracketed root finding on the
+// characteristic polynomial of the Jacobi matrix (certified, else implicit QL). The accuracy
+// reached vs n is measured in docs/pbe.md: Wheeler is within a small factor of the error that the
+// rounding of double moments alone causes; product-difference loses accuracy faster.
 //
 // Boundary: moments on the boundary of moment space (b_k <= boundary_tolerance relative to
 // the variance; the variance relative to M_2 / M_0), such as a monodisperse PSD asked for two
@@ -76,6 +78,9 @@ class QuadratureInverter {
  private:
   /// Closed-form Wheeler n = 2 for interior moments; false = take the general path.
   bool two_node_wheeler(std::span<const double> moments);
+  /// Product-difference n = 2 for interior moments with the general path's loops written out
+  /// (identical results); false = take the general path.
+  bool two_node_product_difference(std::span<const double> moments);
 
   InversionMethod method_;
   double boundary_tolerance_;
