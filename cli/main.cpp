@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "polyseg/cases/scene_reader.hpp"
+#include "polyseg/dem/errors.hpp"
 #include "polyseg/pbe/errors.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   polyseg::cli::register_dqmom(app, action);
   polyseg::cli::register_run(app, action);
   polyseg::cli::register_plot(app, action);
+  polyseg::cli::register_compare(app, action);
 
   std::string command = "polyseg";
   try {
@@ -38,6 +40,9 @@ int main(int argc, char** argv) {
     std::cerr << command << ": error: " << error.what() << "\n";
     return 2;
   } catch (const polyseg::cases::SceneError& error) {
+    std::cerr << command << ": error: " << error.what() << "\n";
+    return 2;
+  } catch (const polyseg::dem::InputFileError& error) {
     std::cerr << command << ": error: " << error.what() << "\n";
     return 2;
   } catch (const std::exception& error) {
