@@ -81,6 +81,44 @@ void cluster_nodes(std::span<const double> weights, std::span<const double> node
   }
 }
 
+/// Merges cluster c + 1 into cluster c (adjacent in node order): weights and chi add, the node
+/// is the combined weighted mean (the plain mean of the members when no weight is positive),
+/// as if cluster_nodes had put all their members into one cluster.
+void merge_adjacent_clusters(Clusters& clusters, int c, int n) {
+  const int next = c + 1;
+  const double weight = clusters.weight[c] + clusters.weight[next];
+  const int members = clusters.members[c] + clusters.members[next];
+  clusters.node[c] =
+      weight > 0.0
+          ? (clusters.weight[c] * clusters.node[c] + clusters.weight[next] * clusters.node[next]) /
+                weight
+          : (clusters.members[c] * clusters.node[c] +
+             clusters.members[next] * clusters.node[next]) /
+                members;
+  clusters.weight[c] = weight;
+  clusters.chi[c] += clusters.chi[next];
+  clusters.members[c] = members;
+  for (int d = next; d + 1 < clusters.count; ++d) {
+    clusters.node[d] = clusters.node[d + 1];
+    clusters.weight[d] = clusters.weight[d + 1];
+    clusters.chi[d] = clusters.chi[d + 1];
+    clusters.members[d] = clusters.members[d + 1];
+  }
+  --clusters.count;
+  for (int a = 0; a < n; ++a)
+    if (clusters.of_node[a] >= next) --clusters.of_node[a];
+}
+
+/// The adjacent pair of clusters closest together.
+int closest_adjacent_clusters(const Clusters& clusters) {
+  int closest = 0;
+  for (int c = 1; c + 1 < clusters.count; ++c)
+    if (clusters.node[c + 1] - clusters.node[c] <
+        clusters.node[closest + 1] - clusters.node[closest])
+      closest = c;
+  return closest;
+}
+
 /// Column sums of the row-equilibrated matrix of Eq. 5.20 (unknowns c^phi, then c^sigma_eta):
 /// row k has (1 - k) eta_a^k / max(1, k) and k eta_a^(k-1) / max(1, k).
 double matrix_one_norm(const double* eta, int m) {
@@ -234,17 +272,18 @@ DqmomSolver& DqmomSolver::compute(std::span<const double> weights, std::span<con
   const double threshold = merge_tolerance_ * std::max(highest - lowest, magnitude);
   Clusters clusters;
   cluster_nodes(weights, nodes, chi, threshold, clusters);
-  const int m = clusters.count;
-  clusters_ = m;
-  status_ = m < n ? DqmomStatus::merged : DqmomStatus::solved;
-
-  // Cluster sources: c^phi and w = c^sigma - xi c^phi (original coordinates).
+  // Cluster sources: c^phi and w = c^sigma - xi c^phi (original coordinates). A system whose
+  // condition number exceeds 1 / min_rcond has its closest pair of clusters merged, until it
+  // is well enough conditioned (or one cluster is left).
   std::array<double, kMaxNodes> cluster_phi;
   std::array<double, kMaxNodes> cluster_w;
-  if (m == 1) {
-    cluster_phi[0] = cluster_w[0] = 0.0;
-    condition_ = 1.0;  // c^phi = c^sigma = 0 solve the 2 x 2 identity system
-  } else {
+  while (true) {
+    const int m = clusters.count;
+    if (m == 1) {
+      cluster_phi[0] = cluster_w[0] = 0.0;
+      condition_ = 1.0;  // c^phi = c^sigma = 0 solve the 2 x 2 identity system
+      break;
+    }
     const double centre = 0.5 * (clusters.node[0] + clusters.node[m - 1]);
     const double half = 0.5 * (clusters.node[m - 1] - clusters.node[0]);
     const double inv_half = 1.0 / half;
@@ -260,12 +299,14 @@ DqmomSolver& DqmomSolver::compute(std::span<const double> weights, std::span<con
       condition_ = two_cluster_solve(chi_eta[0], chi_eta[1], cluster_phi.data(), w_eta.data());
     else
       condition_ = hermite_solve(eta.data(), chi_eta.data(), m, cluster_phi.data(), w_eta.data());
-    if (!(condition_ * min_rcond_ <= 1.0)) {
-      status_ = DqmomStatus::singular;
-      return *this;
+    if (min_rcond_ == 0.0 || condition_ * min_rcond_ <= 1.0) {
+      for (int c = 0; c < m; ++c) cluster_w[c] = half * w_eta[c];
+      break;
     }
-    for (int c = 0; c < m; ++c) cluster_w[c] = half * w_eta[c];
+    merge_adjacent_clusters(clusters, closest_adjacent_clusters(clusters), n);
   }
+  clusters_ = clusters.count;
+  status_ = clusters.count < n ? DqmomStatus::merged : DqmomStatus::solved;
 
   for (int a = 0; a < n; ++a) {
     const int c = clusters.of_node[a];
@@ -300,10 +341,7 @@ bool DqmomSolver::two_distinct_nodes(std::span<const double> weights, std::span<
   condition_ = two_cluster_solve(chi[low] * inv_half * inv_half, chi[high] * inv_half * inv_half,
                                  cluster_phi, w_eta);
   clusters_ = 2;
-  if (!(condition_ * min_rcond_ <= 1.0)) {
-    status_ = DqmomStatus::singular;
-    return true;
-  }
+  if (!(condition_ * min_rcond_ <= 1.0)) return false;  // the general path merges the two
   const int order[2] = {low, high};
   for (int c = 0; c < 2; ++c) {
     const int a = order[c];

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "polyseg/pbe/dqmom.hpp"
@@ -208,19 +209,104 @@ TEST(Dqmom, NearlyCoincidentNodesShareTheirClustersSources) {
   for (int a = 0; a < 3; ++a) EXPECT_TRUE(std::isfinite(solver.c_xi()[a]));
 }
 
-TEST(Dqmom, IllConditionedSystemsAreSingularWithZeroSources) {
-  DqmomSolver strict(1e-6, 1e-6);
+TEST(Dqmom, IllConditionedSystemsMergeTheirClosestPair) {
+  // Condition ~3.5e13 with the pair 1e-4 apart: beyond 1 / min_rcond = 1e6 the pair merges,
+  // within the default 1e14 the system is solved.
   const std::vector<double> phi = {0.25, 0.25, 0.25, 0.25}, xi = {1.0, 1.5, 1.5001, 2.0};
-  strict.compute(phi, xi, std::vector<double>(4, 1e-4));
-  EXPECT_EQ(strict.info(), DqmomStatus::singular);
-  EXPECT_GT(strict.condition(), 1e6);
-  for (int a = 0; a < 4; ++a) {
-    EXPECT_EQ(strict.c_phi()[a], 0.0);
-    EXPECT_EQ(strict.c_xi()[a], 0.0);
-  }
+  const std::vector<double> chi(4, 1e-4);
+  DqmomSolver strict(1e-6, 1e-6);
+  strict.compute(phi, xi, chi);
+  EXPECT_EQ(strict.info(), DqmomStatus::merged);
+  EXPECT_EQ(strict.clusters(), 3);
+  EXPECT_LE(strict.condition(), 1e6);
+  // The merged pair shares the sources of its cluster (node 1.50005, chi 2e-4) equally.
+  EXPECT_DOUBLE_EQ(strict.c_phi()[1], strict.c_phi()[2]);
+  EXPECT_NE(strict.c_phi()[1], 0.0);
+  const std::vector<double> cluster_xi = {1.0, 1.50005, 2.0}, cluster_chi = {1e-4, 2e-4, 1e-4};
+  std::vector<double> cluster_phi, cluster_sigma;
+  general_solve(cluster_xi, cluster_chi, cluster_phi, cluster_sigma);
+  EXPECT_NEAR(strict.c_phi()[1] + strict.c_phi()[2], cluster_phi[1],
+              1e-9 * std::abs(cluster_phi[1]));
+  EXPECT_NEAR(strict.c_sigma()[1] + strict.c_sigma()[2], cluster_sigma[1],
+              1e-9 * std::abs(cluster_sigma[1]));
+  EXPECT_NEAR(strict.c_phi()[0], cluster_phi[0], 1e-9 * std::abs(cluster_phi[0]));
   DqmomSolver relaxed;
-  relaxed.compute(phi, xi, std::vector<double>(4, 1e-4));
+  relaxed.compute(phi, xi, chi);
   EXPECT_EQ(relaxed.info(), DqmomStatus::solved);
+  EXPECT_GT(relaxed.condition(), 1e13);
+}
+
+TEST(Dqmom, CloseNodesEitherMergeOrSolveAccuratelyAtEverySeparation) {
+  // The default rule has no gap: for a pair, a triple or two pairs of nodes a distance
+  // 1e-12..1 of the node range apart, the status is solved or merged (never singular, never
+  // zero sources for the whole cell), and the sources satisfy Eq. 5.20 to 1e-12 relative to
+  // the terms: the n-node equations when solved; the equations of the clusters (summed
+  // sources at the weighted mean node, summed chi) when the pair merged.
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  DqmomSolver solver;
+  for (int n : {3, 4, 6, 8})
+    for (int layout = 0; layout < 3; ++layout)
+      for (int decade = 0; decade <= 12; ++decade)
+        for (int trial = 0; trial < 10; ++trial) {
+          const double gap = std::pow(10.0, -decade) * (0.5 + 0.5 * unit(random));
+          std::vector<double> phi(n), xi(n), chi(n);
+          for (int a = 0; a < n; ++a) {
+            xi[a] = 1.0 + a / (n - 1.0);
+            phi[a] = 0.1 + unit(random);
+            chi[a] = 1e-3 * (0.1 + unit(random)) * phi[a];
+          }
+          const int pair = n / 2;  // xi[pair] moves next to xi[pair - 1]
+          xi[pair] = xi[pair - 1] + gap * (1.0 / (n - 1.0));
+          if (layout == 1 && pair + 1 < n - 1) xi[pair + 1] = xi[pair] + gap * unit(random) / n;
+          if (layout == 2 && pair > 1) xi[1] = xi[0] + gap * (0.5 + unit(random)) / n;
+          solver.compute(phi, xi, chi);
+          const std::string where = "n=" + std::to_string(n) + " layout " + std::to_string(layout) +
+                                    " gap " + std::to_string(gap);
+          ASSERT_TRUE(solver.info() == DqmomStatus::solved || solver.info() == DqmomStatus::merged)
+              << where << ": " << to_string(solver.info());
+          for (int a = 0; a < n; ++a) {
+            ASSERT_TRUE(std::isfinite(solver.c_phi()[a])) << where;
+            ASSERT_TRUE(std::isfinite(solver.c_xi()[a])) << where;
+          }
+          if (solver.info() == DqmomStatus::solved) {
+            EXPECT_LT(eq520_residual(xi, chi, solver.c_phi(), solver.c_sigma()), 1e-12) << where;
+          } else if (layout == 0 && solver.clusters() == n - 1) {
+            std::vector<double> cluster_xi, cluster_chi;
+            NodeVector cluster_phi(n - 1), cluster_sigma(n - 1);
+            for (int a = 0, c = 0; a < n; ++a, ++c) {
+              const bool merged_pair = a == pair - 1;
+              const int b = merged_pair ? a + 1 : a;
+              cluster_xi.push_back(
+                  merged_pair ? (phi[a] * xi[a] + phi[b] * xi[b]) / (phi[a] + phi[b]) : xi[a]);
+              cluster_chi.push_back(merged_pair ? chi[a] + chi[b] : chi[a]);
+              cluster_phi[c] = solver.c_phi()[a] + (merged_pair ? solver.c_phi()[b] : 0.0);
+              cluster_sigma[c] = solver.c_sigma()[a] + (merged_pair ? solver.c_sigma()[b] : 0.0);
+              a = b;
+            }
+            EXPECT_LT(eq520_residual(cluster_xi, cluster_chi, cluster_phi, cluster_sigma), 1e-12)
+                << where;
+          }
+          if (decade >= 7) {  // closer than merge_tolerance: always merged
+            EXPECT_EQ(solver.info(), DqmomStatus::merged) << where;
+          }
+          if (decade <= 1 && layout == 0) {  // well separated: solved
+            EXPECT_EQ(solver.info(), DqmomStatus::solved) << where;
+          }
+        }
+}
+
+TEST(Dqmom, WithoutAConditionLimitCloseNodesAreStillSolvedBackwardStably) {
+  // min_rcond = 0: only merge_tolerance merges; the closed-form solve has an Eq. 5.20 residual
+  // at rounding level for condition numbers up to ~1e40.
+  DqmomSolver solver(1e-6, 0.0);
+  for (double gap : {1e-2, 1e-4, 1e-5}) {
+    const std::vector<double> phi = {0.2, 0.3, 0.3, 0.2}, xi = {1.0, 1.4, 1.4 + gap, 2.0};
+    const std::vector<double> chi = {1e-4, 3e-4, 2e-4, 1e-4};
+    solver.compute(phi, xi, chi);
+    ASSERT_EQ(solver.info(), DqmomStatus::solved) << gap;
+    EXPECT_LT(eq520_residual(xi, chi, solver.c_phi(), solver.c_sigma()), 1e-12) << gap;
+  }
 }
 
 TEST(Dqmom, ZeroWeightGivesAZeroNodeSourceAndFiniteResults) {

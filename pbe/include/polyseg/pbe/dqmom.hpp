@@ -13,16 +13,27 @@
 // w = c^sigma - xi c^phi scales with half, chi with half^2). It is a confluent Vandermonde
 // system, solved exactly in O(n^2) by the Hermite interpolation basis of the nodes (see
 // dqmom.cpp; for n = 2 this is Eq. 5.21), which also gives the exact 1-norm condition number
-// of the row-equilibrated 2n x 2n matrix (row k divided by max(1, k)). Singular cases, never
-// NaN/Inf:
+// of the row-equilibrated 2n x 2n matrix (row k divided by max(1, k)).
+//
+// Close nodes (the rule; no separation gives zero sources unless a result would overflow):
 //  - nodes closer than `merge_tolerance` times max(node spread, max |xi_a|) (or all equal) are
-//    merged into clusters (weighted mean node, summed chi); the 2m x 2m system of the m
-//    clusters is solved and each cluster's c^phi and c^sigma are shared among its members in
-//    proportion to their (positive) weights; status `merged`. One cluster gets zero sources.
-//  - if the condition number of the (clustered) system exceeds 1 / `min_rcond`, the sources
-//    are set to zero; status `singular` (also if a result would overflow).
-//  - a node whose weight is <= `min_weight` gets c^xi = 0 (its node is undefined).
-// Cost per call: O(n^2) for the sources, O(n^3) small operations for the condition number.
+//    merged into clusters (weighted mean node, summed chi);
+//  - then, while the condition number of the system of the m clusters exceeds 1 / `min_rcond`,
+//    the closest pair of clusters is merged as well (a pair a scaled distance g apart has
+//    condition ~ g^-3, so with the default 1e-14 this merges pairs closer than ~1e-4 of the
+//    node range for n = 4, ~1e-3 for n = 8);
+//  - the system of the remaining clusters is solved and each cluster's c^phi and c^sigma are
+//    shared among its members in proportion to their (positive) weights; status `merged` if
+//    any nodes were merged, else `solved`. One cluster gets zero sources.
+// So nodes either merge or the solve is accurate: its Eq. 5.20 residual (relative to the
+// magnitude of the terms) is <= 1e-13 for every separation from 1e-12 to 1 (tests), and the
+// sources of an unmerged system are accurate to about condition x eps <= eps / min_rcond.
+// min_rcond = 0 disables the second merge (the solve stays backward stable, but sources of
+// nodes 1e-6..1e-4 apart are huge, ~chi / g^2, and cancel). Status `singular` (zero sources)
+// is left only for results that would overflow. A node whose weight is <= `min_weight` gets
+// c^xi = 0 (its node is undefined).
+// Cost per call: O(n^2) for the sources, O(n^3) small operations for the condition number (per
+// merge step in the rare ill-conditioned case).
 #include <span>
 
 #include "polyseg/pbe/config.hpp"
@@ -34,8 +45,10 @@ const char* to_string(DqmomStatus status);
 
 class DqmomSolver {
  public:
-  /// Throws InputError unless merge_tolerance and min_rcond are in [0, 1) and min_weight is
-  /// finite and >= 0.
+  /// merge_tolerance: relative distance below which nodes merge; min_rcond: reciprocal of the
+  /// largest condition number solved without merging further (0: no limit); min_weight: weight
+  /// below which c^xi = 0. Throws InputError unless merge_tolerance and min_rcond are in [0, 1)
+  /// and min_weight is finite and >= 0.
   explicit DqmomSolver(double merge_tolerance = 1e-6, double min_rcond = 1e-14,
                        double min_weight = 1e-300);
 
