@@ -4,6 +4,7 @@ add_library(polyseg_integrators
   src/butcher_tables.cpp
   src/erk_integrator.cpp
   src/ark_integrator.cpp
+  src/block_tridiagonal_solver.cpp
   src/registry.cpp)
 add_library(PolySeg::integrators ALIAS polyseg_integrators)
 target_compile_features(polyseg_integrators PUBLIC cxx_std_20)

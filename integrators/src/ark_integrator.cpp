@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "arkode_base.hpp"
+#include "block_tridiagonal_solver.hpp"
 #include "kinds.hpp"
 
 namespace polyseg::integrators::detail {
@@ -34,6 +35,9 @@ class ArkIntegrator final : public ArkodeBase {
   bool has_implicit() const {
     return treatment_ == Treatment::implicit || static_cast<bool>(system_.implicit_part);
   }
+
+  /// The block-tridiagonal solve reads the f_I band, so only the IMEX split can use it.
+  bool uses_block_solver() const { return treatment_ == Treatment::imex && system_.block_size > 0; }
 
   void* create_stepper(double t0) override {
     ARKRhsFn fe = has_explicit() ? &ArkodeBase::rhs_explicit : nullptr;
@@ -81,8 +85,13 @@ class ArkIntegrator final : public ArkodeBase {
     const auto mu = std::min<sunindextype>(upper, n - 1);
     matrix_ = SUNBandMatrix(n, mu, ml, context_);
     if (matrix_ == nullptr) throw std::runtime_error("integrator '" + name() + "': SUNBandMatrix");
-    solver_ = SUNLinSol_Band(y_, matrix_, context_);
-    if (solver_ == nullptr) throw std::runtime_error("integrator '" + name() + "': SUNLinSol_Band");
+    if (uses_block_solver()) {
+      solver_ = make_block_tridiagonal_solver(n, system_.block_size, context_);
+    } else {
+      solver_ = SUNLinSol_Band(y_, matrix_, context_);
+    }
+    if (solver_ == nullptr)
+      throw std::runtime_error("integrator '" + name() + "': creating the linear solver failed");
     check_flag(ARKStepSetLinearSolver(memory, solver_, matrix_), "ARKStepSetLinearSolver");
     // Rebuild the Newton matrix I - gamma J (from the saved Jacobian, no new difference
     // quotients) whenever gamma changes. With ARKODE's default (only when gamma changes by

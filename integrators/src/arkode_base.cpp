@@ -50,6 +50,21 @@ void validate_common(const IntegratorSettings& settings, const OdeSystem& system
     throw std::invalid_argument(method +
                                 "OdeSystem full_lower/full_upper_bandwidth must be >= -1 "
                                 "(-1 = same as lower/upper_bandwidth)");
+  if (system.block_size < 0)
+    throw std::invalid_argument(method +
+                                "OdeSystem block_size = " + std::to_string(system.block_size) +
+                                " is invalid; must be >= 0 (0 = banded Newton solve)");
+  if (system.block_size > 0) {
+    const auto block = static_cast<std::size_t>(system.block_size);
+    if (system.size % block != 0)
+      throw std::invalid_argument(method + "OdeSystem block_size = " + std::to_string(block) +
+                                  " does not divide size = " + std::to_string(system.size));
+    const int reach = 2 * system.block_size - 1;
+    if (system.size > block && (system.lower_bandwidth < reach || system.upper_bandwidth < reach))
+      throw std::invalid_argument(method + "OdeSystem block_size = " + std::to_string(block) +
+                                  " needs lower/upper_bandwidth >= " + std::to_string(reach) +
+                                  " (2 block_size - 1) to hold the neighbour blocks");
+  }
   if (!std::isfinite(settings.fixed_step) || settings.fixed_step < 0.0)
     throw std::invalid_argument(method + "fixed_step = " + std::to_string(settings.fixed_step) +
                                 " is invalid; must be >= 0 (0 = adaptive)");

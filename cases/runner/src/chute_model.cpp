@@ -235,6 +235,9 @@ integrators::OdeSystem ChuteModel::ode_system() {
   if (scene_.flow.type == FlowType::transient) ++advective_reach;
   system.lower_bandwidth = system.upper_bandwidth = cell * s + s - 1;
   system.full_lower_bandwidth = system.full_upper_bandwidth = advective_reach * cell * s + s - 1;
+  // A single column is a 1D grid: the stiff part couples each cell's stride_ unknowns to the
+  // neighbouring cells only, so the Newton systems are block tridiagonal.
+  if (scene_.geometry.cells_x == 1) system.block_size = s;
   return system;
 }
 

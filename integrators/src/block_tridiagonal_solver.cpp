@@ -1,0 +1,216 @@
+#include "block_tridiagonal_solver.hpp"
+
+#include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_band.h>
+
+#include <cmath>
+#include <new>
+#include <utility>
+#include <vector>
+
+namespace polyseg::integrators::detail {
+
+namespace {
+
+/// y = m x (y -= m x with Subtract) for a b x b row-major block; B > 0 fixes b at compile time so
+/// the loops unroll and vectorise, B = 0 reads it at run time.
+template <int B, bool Subtract>
+inline void multiply(const double* m, const double* x, double* y, int b) {
+  const int n = B > 0 ? B : b;
+  for (int r = 0; r < n; ++r) {
+    double sum = 0.0;
+    for (int c = 0; c < n; ++c) sum += m[r * n + c] * x[c];
+    if constexpr (Subtract) {
+      y[r] -= sum;
+    } else {
+      y[r] = sum;
+    }
+  }
+}
+
+/// Factors of the block Thomas algorithm, row-major b x b blocks per block row i, with
+/// D'_i = D_i - A_i G_{i-1} the reduced diagonal block:
+///  inverse[i]: D'_i^{-1};  lower[i]: D'_i^{-1} A_i (A_i couples block i to block i-1);
+///  gain[i]:    G_i = D'_i^{-1} C_i (C_i couples block i to block i+1).
+/// The solve is then three block products per block row and no division.
+struct BlockTridiagonal {
+  long blocks = 0;
+  int b = 0;
+  std::vector<double> inverse, lower, gain;
+  std::vector<double> reduced, coupling;  // one block each: D'_i (factorised), A_i or C_i
+  std::vector<int> pivots;
+  std::vector<double> work;  // one block column
+
+  double* block(std::vector<double>& v, long i) { return v.data() + i * b * b; }
+
+  /// In-place LU with partial pivoting (whole-row swaps, as LAPACK's getrf) of the b x b
+  /// block m; false if singular.
+  bool factor(double* m, int* pivot) const {
+    for (int k = 0; k < b; ++k) {
+      int p = k;
+      for (int r = k + 1; r < b; ++r)
+        if (std::abs(m[r * b + k]) > std::abs(m[p * b + k])) p = r;
+      pivot[k] = p;
+      if (!(std::abs(m[p * b + k]) > 0.0)) return false;
+      if (p != k)
+        for (int c = 0; c < b; ++c) std::swap(m[k * b + c], m[p * b + c]);
+      const double inverse_pivot = 1.0 / m[k * b + k];
+      for (int r = k + 1; r < b; ++r) {
+        const double factor_rk = m[r * b + k] * inverse_pivot;
+        m[r * b + k] = factor_rk;
+        for (int c = k + 1; c < b; ++c) m[r * b + c] -= factor_rk * m[k * b + c];
+      }
+    }
+    return true;
+  }
+
+  /// x <- (PLU)^{-1} x; all row swaps come before the forward substitution.
+  void lu_solve(const double* m, const int* pivot, double* x) const {
+    for (int k = 0; k < b; ++k)
+      if (pivot[k] != k) std::swap(x[k], x[pivot[k]]);
+    for (int k = 0; k < b; ++k)
+      for (int r = k + 1; r < b; ++r) x[r] -= m[r * b + k] * x[k];
+    for (int k = b - 1; k >= 0; --k) {
+      for (int c = k + 1; c < b; ++c) x[k] -= m[k * b + c] * x[c];
+      x[k] /= m[k * b + k];
+    }
+  }
+
+  /// out = D'^{-1} coupling, column by column, with the factorised D' in `reduced`.
+  void solve_block(const double* coupling_block, double* out) {
+    for (int c = 0; c < b; ++c) {
+      for (int r = 0; r < b; ++r) work[r] = coupling_block[r * b + c];
+      lu_solve(reduced.data(), pivots.data(), work.data());
+      for (int r = 0; r < b; ++r) out[r * b + c] = work[r];
+    }
+  }
+
+  int setup(SUNMatrix a) {
+    auto element = [&](long row, long col) { return SUNBandMatrix_Column(a, col)[row - col]; };
+    double* d = reduced.data();
+    double* coupling_block = coupling.data();
+    for (long i = 0; i < blocks; ++i) {
+      const long first = i * b;
+      for (int r = 0; r < b; ++r)
+        for (int c = 0; c < b; ++c) d[r * b + c] = element(first + r, first + c);
+      if (i > 0) {
+        const double* g = block(gain, i - 1);
+        for (int r = 0; r < b; ++r)
+          for (int c = 0; c < b; ++c) coupling_block[r * b + c] = element(first + r, first - b + c);
+        for (int r = 0; r < b; ++r)
+          for (int k = 0; k < b; ++k) {
+            const double ark = coupling_block[r * b + k];
+            for (int c = 0; c < b; ++c) d[r * b + c] -= ark * g[k * b + c];
+          }
+      }
+      if (!factor(d, pivots.data())) return SUNLS_LUFACT_FAIL;
+      if (i > 0) solve_block(coupling_block, block(lower, i));
+      double* inv = block(inverse, i);
+      for (int r = 0; r < b; ++r)
+        for (int c = 0; c < b; ++c) coupling_block[r * b + c] = r == c ? 1.0 : 0.0;
+      solve_block(coupling_block, inv);
+      if (i + 1 < blocks) {
+        for (int r = 0; r < b; ++r)
+          for (int c = 0; c < b; ++c) coupling_block[r * b + c] = element(first + r, first + b + c);
+        solve_block(coupling_block, block(gain, i));
+      }
+    }
+    return SUNLS_SUCCESS;
+  }
+
+  template <int B>
+  void solve_fixed(double* x) {
+    const int n = B > 0 ? B : b;
+    double* t = work.data();
+    for (long i = 0; i < blocks; ++i) {
+      double* xi = x + i * n;
+      for (int r = 0; r < n; ++r) t[r] = xi[r];
+      multiply<B, false>(block(inverse, i), t, xi, n);
+      if (i > 0) multiply<B, true>(block(lower, i), xi - n, xi, n);
+    }
+    for (long i = blocks - 2; i >= 0; --i) {
+      double* xi = x + i * n;
+      multiply<B, true>(block(gain, i), xi + n, xi, n);
+    }
+  }
+
+  void solve(double* x) {
+    switch (b) {
+      case 3:
+        return solve_fixed<3>(x);
+      case 5:
+        return solve_fixed<5>(x);
+      case 7:
+        return solve_fixed<7>(x);
+      case 9:
+        return solve_fixed<9>(x);
+      default:
+        return solve_fixed<0>(x);
+    }
+  }
+};
+
+BlockTridiagonal* content(SUNLinearSolver s) {
+  return static_cast<BlockTridiagonal*>(s->content);
+}
+
+SUNLinearSolver_Type get_type(SUNLinearSolver) {
+  return SUNLINEARSOLVER_DIRECT;
+}
+SUNLinearSolver_ID get_id(SUNLinearSolver) {
+  return SUNLINEARSOLVER_CUSTOM;
+}
+int initialize(SUNLinearSolver) {
+  return SUNLS_SUCCESS;
+}
+int setup(SUNLinearSolver s, SUNMatrix a) {
+  return content(s)->setup(a);
+}
+
+int solve(SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, double) {
+  N_VScale(1.0, b, x);
+  content(s)->solve(N_VGetArrayPointer(x));
+  return SUNLS_SUCCESS;
+}
+
+int free_solver(SUNLinearSolver s) {
+  if (s == nullptr) return SUNLS_SUCCESS;
+  delete content(s);
+  s->content = nullptr;
+  SUNLinSolFreeEmpty(s);
+  return SUNLS_SUCCESS;
+}
+
+}  // namespace
+
+SUNLinearSolver make_block_tridiagonal_solver(long size, int block_size, SUNContext context) {
+  if (block_size < 1 || size % block_size != 0) return nullptr;
+  SUNLinearSolver s = SUNLinSolNewEmpty(context);
+  if (s == nullptr) return nullptr;
+  auto* data = new (std::nothrow) BlockTridiagonal;
+  if (data == nullptr) {
+    SUNLinSolFreeEmpty(s);
+    return nullptr;
+  }
+  data->blocks = size / block_size;
+  data->b = block_size;
+  const auto entries = static_cast<std::size_t>(size) * block_size;
+  data->inverse.resize(entries);
+  data->lower.resize(entries);
+  data->gain.resize(entries);
+  const auto block_entries = static_cast<std::size_t>(block_size) * block_size;
+  data->reduced.resize(block_entries);
+  data->coupling.resize(block_entries);
+  data->pivots.resize(static_cast<std::size_t>(block_size));
+  data->work.resize(static_cast<std::size_t>(block_size));
+  s->content = data;
+  s->ops->gettype = get_type;
+  s->ops->getid = get_id;
+  s->ops->initialize = initialize;
+  s->ops->setup = setup;
+  s->ops->solve = solve;
+  s->ops->free = free_solver;
+  return s;
+}
+
+}  // namespace polyseg::integrators::detail
