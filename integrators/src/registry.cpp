@@ -33,6 +33,13 @@ const std::vector<Entry>& registry() {
        [](const auto& s, OdeSystem o) {
          return detail::make_ark("imex", s, std::move(o), Treatment::imex, {});
        }},
+      {{"imex3",
+        "ARKStep, adaptive ARK3(2)4L[2]SA (4 stages instead of 6: cheaper at loose tolerances); "
+        "explicit_part explicit, implicit_part implicit",
+        false, true, 3},
+       [](const auto& s, OdeSystem o) {
+         return detail::make_ark("imex3", s, std::move(o), Treatment::imex, ArkTables{3});
+       }},
       {{"implicit", "ARKStep, adaptive DIRK 4(3) (ARKODE default); all terms implicit", false, true,
         4},
        [](const auto& s, OdeSystem o) {
