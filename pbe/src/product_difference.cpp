@@ -56,12 +56,11 @@ bool two_node_product_difference(const ScaledMoments& moments, double tolerance,
   return true;
 }
 
-}  // namespace
-
-void product_difference_recurrence(const ScaledMoments& moments, double tolerance,
-                                   Recurrence& out) {
-  const int count = moments.count;
-  if (count == 4 && two_node_product_difference(moments, tolerance, out)) return;
+/// The P-matrix loop; Count > 0 fixes the number of moments at compile time (unrolled loops,
+/// the same operations), Count = 0 takes it from the moments.
+template <int Count>
+void product_difference_loop(const ScaledMoments& moments, double tolerance, Recurrence& out) {
+  const int count = Count > 0 ? Count : moments.count;
   out.nodes = 0;
   out.b_count = 1;
   out.b[0] = moments.eta[0];
@@ -93,6 +92,7 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
   p0[0] = 1.0;
   p0[1] = previous[0];
   sigma[0] = sigma[1] = 1.0;
+#pragma GCC unroll 16
   for (int j = 2; j <= count; ++j) {
     const double bracket = previous[0] * older[1] - older[0] * previous[1];
     const int index = j - 1;  // zeta_index is now available
@@ -103,6 +103,7 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
     const double inverse = power_of_two(-exponent);
     const double head = previous[0] * inverse, older_head = older[0] * inverse;
     current[0] = bracket * inverse;
+#pragma GCC unroll 16
     for (int i = 1; i <= count - j; ++i)
       current[i] = head * older[i + 1] - older_head * previous[i + 1];
     p0[j] = current[0];
@@ -146,6 +147,20 @@ void product_difference_recurrence(const ScaledMoments& moments, double toleranc
     std::swap(older, previous);
     std::swap(previous, current);
   }
+}
+
+}  // namespace
+
+void product_difference_recurrence(const ScaledMoments& moments, double tolerance,
+                                   Recurrence& out) {
+  // Two nodes in closed form, the hot counts (n = 3, 4 nodes) unrolled.
+  if (moments.count == 4 && two_node_product_difference(moments, tolerance, out)) return;
+  if (moments.count == 6)
+    product_difference_loop<6>(moments, tolerance, out);
+  else if (moments.count == 8)
+    product_difference_loop<8>(moments, tolerance, out);
+  else
+    product_difference_loop<0>(moments, tolerance, out);
 }
 
 }  // namespace polyseg::pbe::detail

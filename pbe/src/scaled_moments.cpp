@@ -44,14 +44,12 @@ constexpr auto kBinomials = [] {
   return table;
 }();
 
-}  // namespace
-
-void scale_moments(std::span<const double> moments, int count, const MomentLocation& location,
-                   double shift, ScaledMoments& out) {
-  out.count = count;
-  out.mass = location.mass;
-  out.shift = shift;
-  out.scale = location.spread;
+/// The binomial transform of scale_moments; Count > 0 fixes the number of moments at compile
+/// time (unrolled loops, the same operations), Count = 0 takes it from `count`.
+template <int Count>
+void binomial_transform(std::span<const double> moments, int count, const MomentLocation& location,
+                        double shift, ScaledMoments& out) {
+  if constexpr (Count > 0) count = Count;
   // eta_k = sum_j C(k, j) r_j (-c)^(k-j) with r_j = m_j / s^j and c = shift / s. The sum
   // cancels by about (1 + |c|)^k, as do the rounding errors of the input moments; the
   // rounding of this double sum costs a small factor (<= 10 measured) over the error that
@@ -70,12 +68,31 @@ void scale_moments(std::span<const double> moments, int count, const MomentLocat
   }
   raw[0] = 1.0;
   out.eta[0] = 1.0;
+#pragma GCC unroll 16
   for (int k = 1; k < count; ++k) {
     double sum = 0.0;
+#pragma GCC unroll 16
     for (int j = 0; j <= k; ++j) sum += kBinomials[k][j] * raw[j] * minus_c_powers[k - j];
     out.eta[k] = sum;
   }
   if (count >= 2 && shift == location.mean) out.eta[1] = 0.0;  // exactly centred
+}
+
+}  // namespace
+
+void scale_moments(std::span<const double> moments, int count, const MomentLocation& location,
+                   double shift, ScaledMoments& out) {
+  out.count = count;
+  out.mass = location.mass;
+  out.shift = shift;
+  out.scale = location.spread;
+  // The hot counts (n = 3, 4 nodes) unrolled.
+  if (count == 6)
+    binomial_transform<6>(moments, count, location, shift, out);
+  else if (count == 8)
+    binomial_transform<8>(moments, count, location, shift, out);
+  else
+    binomial_transform<0>(moments, count, location, shift, out);
 }
 
 int first_inconsistent_moment(const ScaledMoments& moments, int from, const double* nodes,

@@ -8,8 +8,13 @@
 
 namespace polyseg::pbe::detail {
 
-void wheeler_recurrence(const ScaledMoments& moments, double tolerance, Recurrence& out) {
-  const int count = moments.count;
+namespace {
+
+/// Count > 0 fixes the number of moments at compile time (unrolled loops, the same
+/// operations); Count = 0 takes it from the moments.
+template <int Count>
+void wheeler_loop(const ScaledMoments& moments, double tolerance, Recurrence& out) {
+  const int count = Count > 0 ? Count : moments.count;
   out.nodes = 0;
   out.b_count = 1;
   out.b[0] = moments.eta[0];
@@ -30,7 +35,9 @@ void wheeler_recurrence(const ScaledMoments& moments, double tolerance, Recurren
   out.a[0] = moments.eta[1];  // eta_0 = 1
   out.nodes = 1;
   double inv_previous_diagonal = 1.0;  // 1 / sigma_{k-1,k-1}
+#pragma GCC unroll 16
   for (int k = 1; 2 * k <= count - 1; ++k) {
+#pragma GCC unroll 16
     for (int l = k; l <= count - 1 - k; ++l)
       current[l] = previous[l + 1] - out.a[k - 1] * previous[l] - out.b[k - 1] * older[l];
     const double b = current[k] * inv_previous_diagonal;
@@ -50,6 +57,18 @@ void wheeler_recurrence(const ScaledMoments& moments, double tolerance, Recurren
     std::swap(older, previous);
     std::swap(previous, current);
   }
+}
+
+}  // namespace
+
+void wheeler_recurrence(const ScaledMoments& moments, double tolerance, Recurrence& out) {
+  // The hot counts (n = 3, 4 nodes) unrolled.
+  if (moments.count == 6)
+    wheeler_loop<6>(moments, tolerance, out);
+  else if (moments.count == 8)
+    wheeler_loop<8>(moments, tolerance, out);
+  else
+    wheeler_loop<0>(moments, tolerance, out);
 }
 
 }  // namespace polyseg::pbe::detail
