@@ -122,6 +122,11 @@ int closest_adjacent_clusters(const Clusters& clusters) {
 /// Column sums of the row-equilibrated matrix of Eq. 5.20 (unknowns c^phi, then c^sigma_eta):
 /// row k has (1 - k) eta_a^k / max(1, k) and k eta_a^(k-1) / max(1, k).
 double matrix_one_norm(const double* eta, int m) {
+  static constexpr auto kRowFactor = [] {  // (k - 1) / k, no division per entry
+    std::array<double, 2 * kMaxNodes> factor{};
+    for (int k = 1; k < 2 * kMaxNodes; ++k) factor[k] = (k - 1.0) / k;
+    return factor;
+  }();
   double norm = 0.0;
   for (int a = 0; a < m; ++a) {
     const double x = std::abs(eta[a]);
@@ -129,7 +134,7 @@ double matrix_one_norm(const double* eta, int m) {
     for (int k = 1; k < 2 * m; ++k) {
       sigma_column += power;
       power *= x;
-      phi_column += (k - 1) * power / k;
+      phi_column += kRowFactor[k] * power;
     }
     norm = std::max(norm, std::max(phi_column, sigma_column));
   }
