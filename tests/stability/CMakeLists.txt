@@ -1,0 +1,5 @@
+# The stiff/extreme suite (cases/stiff/suite.toml), reduced, and its manifest reader.
+polyseg_add_test(polyseg_stability_tests
+  SOURCES stiff_suite_test.cpp stiff_physics_test.cpp suite_reader_test.cpp
+  LIBRARIES PolySeg::cases)
+target_compile_definitions(polyseg_stability_tests PRIVATE POLYSEG_STIFF_DIR="${PROJECT_SOURCE_DIR}/cases/stiff")
