@@ -24,6 +24,7 @@ void register_dqmom(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
 void register_plot(CLI::App& app, Action& action);
 void register_stability(CLI::App& app, Action& action);
+void register_study(CLI::App& app, Action& action);
 void register_compare(CLI::App& app, Action& action);
 
 /// "1,1.2535,1.6440" -> numbers; throws UsageError naming the option and the bad entry.

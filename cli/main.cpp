@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   polyseg::cli::register_run(app, action);
   polyseg::cli::register_plot(app, action);
   polyseg::cli::register_stability(app, action);
+  polyseg::cli::register_study(app, action);
   polyseg::cli::register_compare(app, action);
 
   std::string command = "polyseg";

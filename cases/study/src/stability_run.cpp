@@ -37,7 +37,7 @@ constexpr double kNodeNoise = 1e-9;
 
 std::string first_line(const std::string& text) {
   std::string line = text.substr(0, text.find('\n'));
-  const std::string prefix = "polyseg: ";
+  const std::string prefix = "polyseg: warning: ";
   if (line.rfind(prefix, 0) == 0) line = line.substr(prefix.size());
   return line;
 }

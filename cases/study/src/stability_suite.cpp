@@ -1,93 +1,20 @@
 // Reading the stiff/extreme suite manifest (format in stability.hpp).
-#include <toml++/toml.h>
 #include <set>
 
 #include "polyseg/cases/scene_reader.hpp"
 #include "polyseg/cases/stability.hpp"
+#include "toml_fields.hpp"
 
 namespace polyseg::cases {
-namespace {
-
-class ManifestReader {
- public:
-  explicit ManifestReader(std::filesystem::path file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const toml::node& node, const std::string& what) const {
-    std::string line =
-        node.source().begin.line > 0 ? ":" + std::to_string(node.source().begin.line) : "";
-    throw SceneError(file_.string() + line + ": " + what);
-  }
-
-  std::string string(const toml::table& table, const char* key, const std::string& fallback,
-                     bool required, const std::string& context) const {
-    const toml::node* node = table.get(key);
-    if (node == nullptr) {
-      if (required) fail(table, context + "key '" + key + "' is required but missing");
-      return fallback;
-    }
-    if (!node->is_string()) fail(*node, context + "key '" + key + "' must be a string");
-    return std::string(*node->value<std::string>());
-  }
-
-  std::vector<std::string> strings(const toml::table& table, const char* key,
-                                   const std::string& context) const {
-    std::vector<std::string> out;
-    const toml::node* node = table.get(key);
-    if (node == nullptr) return out;
-    const toml::array* array = node->as_array();
-    if (array == nullptr) {
-      fail(*node, context + "key '" + key + "' must be an array of \"section.key=value\" strings");
-    }
-    for (const toml::node& element : *array) {
-      if (!element.is_string()) {
-        fail(element, context + "key '" + key + "': every entry must be a string");
-      }
-      out.emplace_back(*element.value<std::string>());
-    }
-    return out;
-  }
-
-  long integer(const toml::table& table, const char* key, long fallback, long min, long max,
-               const std::string& context) const {
-    const toml::node* node = table.get(key);
-    if (node == nullptr) return fallback;
-    if (!node->is_integer()) fail(*node, context + "key '" + key + "' must be an integer");
-    long value = static_cast<long>(*node->value<std::int64_t>());
-    if (value < min || value > max) {
-      fail(*node, context + "key '" + key + "' = " + std::to_string(value) + " is outside [" +
-                      std::to_string(min) + ", " + std::to_string(max) + "]");
-    }
-    return value;
-  }
-
- private:
-  std::filesystem::path file_;
-};
-
-}  // namespace
 
 std::vector<StabilityCase> load_stability_suite(const std::filesystem::path& manifest) {
-  toml::table root;
-  try {
-    root = toml::parse_file(manifest.string());
-  } catch (const toml::parse_error& error) {
-    throw SceneError(manifest.string() + ":" + std::to_string(error.source().begin.line) + ": " +
-                     std::string(error.description()));
-  }
-  ManifestReader reader(manifest);
-  for (auto&& [key, node] : root) {
-    if (key.str() != "case") {
-      reader.fail(node, "unknown key '" + std::string(key.str()) +
-                            "' (a suite holds only [[case]] tables)");
-    }
-  }
+  detail::TomlFields reader(manifest);
+  toml::table root = reader.parse();
+  reader.reject_unknown(root, {"case"}, "a suite holds only [[case]] tables: ");
   const toml::array* entries = root["case"].as_array();
   if (entries == nullptr || entries->empty()) {
     throw SceneError(manifest.string() + ": no [[case]] tables found");
   }
-  static const std::set<std::string> allowed = {"name",    "scene",       "note",       "set",
-                                                "reduced", "expect",      "message",    "start",
-                                                "nodes",   "max_clipped", "known_issue"};
   std::vector<StabilityCase> cases;
   std::set<std::string> names;
   for (const toml::node& entry : *entries) {
@@ -97,13 +24,10 @@ std::vector<StabilityCase> load_stability_suite(const std::filesystem::path& man
     c.name = reader.string(*table, "name", "", true, "[[case]]: ");
     std::string context = "case '" + c.name + "': ";
     if (!names.insert(c.name).second) reader.fail(*table, context + "duplicate case name");
-    for (auto&& [key, node] : *table) {
-      if (!allowed.contains(std::string(key.str()))) {
-        reader.fail(node, context + "unknown key '" + std::string(key.str()) +
-                              "' (allowed: name, scene, note, set, reduced, expect, message, "
-                              "start, nodes, max_clipped, known_issue)");
-      }
-    }
+    reader.reject_unknown(*table,
+                          {"name", "scene", "note", "set", "reduced", "expect", "message", "start",
+                           "nodes", "max_clipped", "known_issue"},
+                          context);
     c.scene_file = manifest.parent_path() / reader.string(*table, "scene", "", true, context);
     c.note = reader.string(*table, "note", "", false, context);
     c.overrides = reader.strings(*table, "set", context);

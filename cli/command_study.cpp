@@ -1,0 +1,63 @@
+// polyseg study: a work-precision sweep of a scene (docs/study.md): wall time and error
+// against a discretisation and a PSD reference for families of numerical settings.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "polyseg/cases/scene.hpp"
+#include "polyseg/cases/study.hpp"
+
+namespace polyseg::cli {
+namespace {
+
+struct StudyCommandOptions {
+  std::string scene;
+  std::string sweep = "bench/study/sweep.toml";
+  std::string out;
+};
+
+void run_study_command(const StudyCommandOptions& options) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(options.sweep))
+    throw UsageError("--sweep '" + options.sweep + "' does not exist");
+  cases::StudySweep sweep = cases::load_study_sweep(options.sweep);
+  std::string name = cases::load_scene(options.scene, sweep.base).name;
+  fs::path out = options.out.empty() ? fs::path("results/study") / name : fs::path(options.out);
+  fs::create_directories(out);
+  std::printf("%-34s %-8s %9s %8s %11s %11s\n", "family", "value", "wall [s]", "steps",
+              "err d disc", "err d psd");
+  auto show = [](const cases::StudyRow& row) {
+    if (!row.completed) {
+      std::printf("%-34s %-8s failed: %s\n", row.family.c_str(), row.value.c_str(),
+                  row.failure.substr(0, 160).c_str());
+    } else {
+      std::printf("%-34s %-8s %9.3f %8ld %11.3e %11.3e\n", row.family.c_str(), row.value.c_str(),
+                  row.wall_seconds, row.steps, row.discretisation.mean_diameter,
+                  row.psd.mean_diameter);
+    }
+    std::fflush(stdout);
+  };
+  std::vector<cases::StudyRow> rows = cases::run_study(options.scene, sweep, out, show);
+  cases::write_study_csv(out / "study.csv", name, rows);
+  std::printf("table              %s\n", (out / "study.csv").string().c_str());
+}
+
+}  // namespace
+
+void register_study(CLI::App& app, Action& action) {
+  auto options = std::make_shared<StudyCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "study", "Work-precision sweep of a scene: wall time and error per numerical setting");
+  command->add_option("scene", options->scene, "Scene file, e.g. cases/periodic_chute.toml")
+      ->required();
+  command->add_option("--sweep", options->sweep,
+                      "Sweep file: base, references, families (default bench/study/sweep.toml)");
+  command->add_option("--out,-o", options->out,
+                      "Output directory: runs/, references/, study.csv (default "
+                      "results/study/SCENE_NAME)");
+  command->callback([options, &action] { action = [options] { run_study_command(*options); }; });
+}
+
+}  // namespace polyseg::cli
