@@ -121,7 +121,9 @@ int closest_adjacent_clusters(const Clusters& clusters) {
 
 /// Column sums of the row-equilibrated matrix of Eq. 5.20 (unknowns c^phi, then c^sigma_eta):
 /// row k has (1 - k) eta_a^k / max(1, k) and k eta_a^(k-1) / max(1, k).
+template <int M>
 double matrix_one_norm(const double* eta, int m) {
+  if constexpr (M > 0) m = M;
   static constexpr auto kRowFactor = [] {  // (k - 1) / k, no division per entry
     std::array<double, 2 * kMaxNodes> factor{};
     for (int k = 1; k < 2 * kMaxNodes; ++k) factor[k] = (k - 1.0) / k;
@@ -142,12 +144,14 @@ double matrix_one_norm(const double* eta, int m) {
 }
 
 /// 1-norm of the inverse from the monomial coefficients of the Hermite basis (file comment).
-double inverse_one_norm(const double* eta, int m, const double* omega, const double* s1) {
+template <int M>
+double inverse_one_norm(const double* eta, int m, const double* inv_omega, const double* s1) {
+  if constexpr (M > 0) m = M;
   std::array<double, 2 * kMaxNodes> column;
   column.fill(0.0);
   for (int a = 0; a < m; ++a) {
     std::array<double, kMaxNodes> lagrange;  // l_a, ascending powers
-    lagrange[0] = 1.0 / omega[a];
+    lagrange[0] = inv_omega[a];
     int degree = 0;
     for (int c = 0; c < m; ++c) {
       if (c == a) continue;
@@ -158,6 +162,7 @@ double inverse_one_norm(const double* eta, int m, const double* omega, const dou
     }
     // Coefficients of l_a^2 (degree 2m - 2), K_a = (x - eta_a) l_a^2, H_a = l_a^2 - 2 s1_a K_a.
     double previous_square = 0.0;
+#pragma GCC unroll 16
     for (int k = 0; k < 2 * m; ++k) {
       double square = 0.0;
       for (int i = std::max(0, k - degree); i <= std::min(k, degree); ++i)
@@ -174,31 +179,40 @@ double inverse_one_norm(const double* eta, int m, const double* omega, const dou
 }
 
 /// Sources of m >= 2 distinct scaled nodes eta by the Hermite basis (file comment); returns
-/// the 1-norm condition number of the row-equilibrated system.
-double hermite_solve(const double* eta, const double* chi_eta, int m, double* c_phi, double* w) {
-  std::array<double, kMaxNodes> omega, s1, s2;
+/// the 1-norm condition number of the row-equilibrated system. M > 0 fixes m at compile time
+/// (unrolled loops, the same operations).
+template <int M>
+double hermite_solve_of(const double* eta, const double* chi_eta, int m, double* c_phi, double* w) {
+  if constexpr (M > 0) m = M;
+  // 1 / (eta_a - eta_c) once per pair (m (m - 1) / 2 divisions); everything else multiplies.
+  std::array<std::array<double, kMaxNodes>, kMaxNodes> inverse;
+  for (int a = 0; a < m; ++a)
+    for (int c = a + 1; c < m; ++c) {
+      inverse[a][c] = 1.0 / (eta[a] - eta[c]);
+      inverse[c][a] = -inverse[a][c];
+    }
+  std::array<double, kMaxNodes> omega, inv_omega, s1, s2;
   for (int a = 0; a < m; ++a) {
-    double product = 1.0, sum = 0.0, sum2 = 0.0;
+    double product = 1.0, inverse_product = 1.0, sum = 0.0, sum2 = 0.0;
     for (int c = 0; c < m; ++c) {
       if (c == a) continue;
-      const double difference = eta[a] - eta[c];
-      const double inverse = 1.0 / difference;
-      product *= difference;
-      sum += inverse;
-      sum2 += inverse * inverse;
+      product *= eta[a] - eta[c];
+      inverse_product *= inverse[a][c];
+      sum += inverse[a][c];
+      sum2 += inverse[a][c] * inverse[a][c];
     }
     omega[a] = product;
+    inv_omega[a] = inverse_product;
     s1[a] = sum;
     s2[a] = sum2;
   }
   for (int a = 0; a < m; ++a) {
     double phi_source = chi_eta[a] * (-4.0 * s1[a] * s1[a] - 2.0 * s2[a]);
     double w_source = chi_eta[a] * 4.0 * s1[a];
-    const double inv_omega = 1.0 / omega[a];
     for (int b = 0; b < m; ++b) {
       if (b == a) continue;
       const double distance = eta[b] - eta[a];
-      const double l = omega[b] * inv_omega / distance;
+      const double l = omega[b] * inv_omega[a] * inverse[b][a];  // / distance
       const double term = 2.0 * chi_eta[b] * l * l;
       phi_source += term * (1.0 - 2.0 * s1[a] * distance);
       w_source += term * distance;
@@ -206,7 +220,13 @@ double hermite_solve(const double* eta, const double* chi_eta, int m, double* c_
     c_phi[a] = phi_source;
     w[a] = w_source;
   }
-  return matrix_one_norm(eta, m) * inverse_one_norm(eta, m, omega.data(), s1.data());
+  return matrix_one_norm<M>(eta, m) * inverse_one_norm<M>(eta, m, inv_omega.data(), s1.data());
+}
+
+double hermite_solve(const double* eta, const double* chi_eta, int m, double* c_phi, double* w) {
+  if (m == 3) return hermite_solve_of<3>(eta, chi_eta, m, c_phi, w);
+  if (m == 4) return hermite_solve_of<4>(eta, chi_eta, m, c_phi, w);
+  return hermite_solve_of<0>(eta, chi_eta, m, c_phi, w);
 }
 
 /// m = 2: the nodes are -1 and 1, so Eq. 5.21 gives c^phi_1 = -3 (chi_1 - chi_2) / 2,
