@@ -149,10 +149,12 @@ double inverse_one_norm(const double* eta, int m, const double* inv_omega, const
   if constexpr (M > 0) m = M;
   std::array<double, 2 * kMaxNodes> column;
   column.fill(0.0);
+#pragma GCC unroll 16
   for (int a = 0; a < m; ++a) {
     std::array<double, kMaxNodes> lagrange;  // l_a, ascending powers
     lagrange[0] = inv_omega[a];
     int degree = 0;
+#pragma GCC unroll 16
     for (int c = 0; c < m; ++c) {
       if (c == a) continue;
       lagrange[degree + 1] = lagrange[degree];
@@ -165,7 +167,7 @@ double inverse_one_norm(const double* eta, int m, const double* inv_omega, const
 #pragma GCC unroll 16
     for (int k = 0; k < 2 * m; ++k) {
       double square = 0.0;
-      for (int i = std::max(0, k - degree); i <= std::min(k, degree); ++i)
+      for (int i = std::max(0, k - (m - 1)); i <= std::min(k, m - 1); ++i)  // degree m - 1
         square += lagrange[i] * lagrange[k - i];
       const double kappa = previous_square - eta[a] * square;
       const double h = square - 2.0 * s1[a] * kappa;
