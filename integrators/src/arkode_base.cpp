@@ -21,19 +21,6 @@ std::span<double> view_mutable(N_Vector v) {
   return {N_VGetArrayPointer(v), static_cast<std::size_t>(N_VGetLength(v))};
 }
 
-IntegratorStats& operator+=(IntegratorStats& a, const IntegratorStats& b) {
-  a.steps += b.steps;
-  a.explicit_rhs_evals += b.explicit_rhs_evals;
-  a.implicit_rhs_evals += b.implicit_rhs_evals;
-  a.jacobian_evals += b.jacobian_evals;
-  a.nonlinear_iterations += b.nonlinear_iterations;
-  a.linear_setups += b.linear_setups;
-  a.error_test_failures += b.error_test_failures;
-  a.convergence_failures += b.convergence_failures;
-  a.last_step = b.last_step;
-  return a;
-}
-
 }  // namespace
 
 void validate_common(const IntegratorSettings& settings, const OdeSystem& system,

@@ -8,6 +8,19 @@
 
 namespace polyseg::integrators {
 
+IntegratorStats& operator+=(IntegratorStats& a, const IntegratorStats& b) {
+  a.steps += b.steps;
+  a.explicit_rhs_evals += b.explicit_rhs_evals;
+  a.implicit_rhs_evals += b.implicit_rhs_evals;
+  a.jacobian_evals += b.jacobian_evals;
+  a.nonlinear_iterations += b.nonlinear_iterations;
+  a.linear_setups += b.linear_setups;
+  a.error_test_failures += b.error_test_failures;
+  a.convergence_failures += b.convergence_failures;
+  a.last_step = b.last_step;
+  return a;
+}
+
 namespace {
 
 using detail::ArkTables;

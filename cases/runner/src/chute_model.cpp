@@ -311,6 +311,22 @@ transport::SourceStats ChuteModel::source_stats(std::span<const double> y) const
   return transport_->last_source_stats();
 }
 
+void ChuteModel::extend_extremes(std::span<const double> y, double& min_weight_seen,
+                                 double& min_node, double& max_node) const {
+  const double defined = min_weight(scene_);
+  for (int c = 0; c < cells_; ++c) {
+    const double* cell = y.data() + static_cast<std::size_t>(c) * stride_;
+    for (int a = 0; a < nodes_; ++a) {
+      min_weight_seen = std::min(min_weight_seen, cell[a]);
+      if (cell[a] > defined) {
+        double xi = cell[nodes_ + a] / cell[a];
+        min_node = std::min(min_node, xi);
+        max_node = std::max(max_node, xi);
+      }
+    }
+  }
+}
+
 transport::ClipReport ChuteModel::clip(std::span<double> y) const {
   return transport_->clip(y, size_min_, size_max_);
 }

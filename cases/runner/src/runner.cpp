@@ -295,34 +295,8 @@ double output_time(long k, double interval) {
   return std::strtod(text, nullptr);
 }
 
-integrators::IntegratorStats accumulate(integrators::IntegratorStats a,
-                                        const integrators::IntegratorStats& b) {
-  a.steps += b.steps;
-  a.explicit_rhs_evals += b.explicit_rhs_evals;
-  a.implicit_rhs_evals += b.implicit_rhs_evals;
-  a.jacobian_evals += b.jacobian_evals;
-  a.nonlinear_iterations += b.nonlinear_iterations;
-  a.linear_setups += b.linear_setups;
-  a.error_test_failures += b.error_test_failures;
-  a.convergence_failures += b.convergence_failures;
-  a.last_step = b.last_step;
-  return a;
-}
-
 void record_extremes(const ChuteModel& model, std::span<const double> y, RunSummary& summary) {
-  int n = model.nodes();
-  std::size_t stride = y.size() / model.cells();
-  for (int c = 0; c < model.cells(); ++c) {
-    for (int a = 0; a < n; ++a) {
-      double phi = y[c * stride + a];
-      summary.min_weight = std::min(summary.min_weight, phi);
-      if (phi > 0.0) {
-        double xi = y[c * stride + n + a] / phi;
-        summary.min_node = std::min(summary.min_node, xi);
-        summary.max_node = std::max(summary.max_node, xi);
-      }
-    }
-  }
+  model.extend_extremes(y, summary.min_weight, summary.min_node, summary.max_node);
 }
 
 }  // namespace
@@ -371,7 +345,7 @@ RunSummary run_scene(const RunOptions& options) {
   // A checkpoint starts a new integrator, so that a run restarted from it continues exactly
   // as the uninterrupted run (no step-size or Jacobian history crosses a checkpoint).
   auto start_integrator = [&](double t0) {
-    if (integrator) finished = accumulate(finished, integrator->stats());
+    if (integrator) finished += integrator->stats();
     try {
       integrator = integrators::make_integrator(settings, system);
     } catch (const std::invalid_argument& error) {
@@ -433,7 +407,8 @@ RunSummary run_scene(const RunOptions& options) {
   summary.end_time = time;
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  summary.integrator = accumulate(finished, integrator->stats());
+  summary.integrator = finished;
+  summary.integrator += integrator->stats();
   summary.layer_inversions_reduced = outputs.reduced_layer_inversions();
   double* drifts[4] = {&summary.m0_relative_drift, &summary.m1_relative_drift,
                        &summary.m2_relative_drift, &summary.m3_relative_drift};

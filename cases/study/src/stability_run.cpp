@@ -42,27 +42,8 @@ std::string first_line(const std::string& text) {
   return line;
 }
 
-/// Below this weight the model treats a node as undefined (sigma / phi is integration noise;
-/// ChuteModel's min_weight rule, cases/runner/src/chute_model.cpp): its size is not checked.
-double undefined_node_weight(const Scene& scene) {
-  return std::max(1e-8, 100.0 * scene.numerics.absolute_tolerance);
-}
-
 void record_extremes(const ChuteModel& model, std::span<const double> y, StabilityResult& result) {
-  const int n = model.nodes();
-  const std::size_t stride = y.size() / model.cells();
-  const double defined = undefined_node_weight(model.scene());
-  for (int c = 0; c < model.cells(); ++c) {
-    for (int a = 0; a < n; ++a) {
-      double phi = y[c * stride + a];
-      result.min_weight = std::min(result.min_weight, phi);
-      if (phi > defined) {
-        double xi = y[c * stride + n + a] / phi;
-        result.min_node = std::min(result.min_node, xi);
-        result.max_node = std::max(result.max_node, xi);
-      }
-    }
-  }
+  model.extend_extremes(y, result.min_weight, result.min_node, result.max_node);
 }
 
 /// Start "classes": the quadrature is the class table itself (n = K), or n coincident copies

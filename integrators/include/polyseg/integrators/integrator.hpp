@@ -80,6 +80,9 @@ struct IntegratorStats {
   double last_step = 0.0;
 };
 
+/// Sums the counters of b into a (last_step: b's), e.g. over integrators replaced in a run.
+IntegratorStats& operator+=(IntegratorStats& a, const IntegratorStats& b);
+
 /// Thrown when an integration cannot reach the requested time.
 class IntegrationError : public std::runtime_error {
  public:

@@ -54,6 +54,10 @@ class ChuteModel {
   void fields(std::span<const double> y, CellFields& out) const;
   /// Sum over cells of M_k (cell volume weighted) for the conservation checks.
   double total_moment(std::span<const double> y, int k) const;
+  /// Widens [min_weight, ...] and [min_node, max_node] by state y; nodes whose weight is at
+  /// or below the model's min_weight (sizes that are integration noise) are not counted.
+  void extend_extremes(std::span<const double> y, double& min_weight, double& min_node,
+                       double& max_node) const;
   /// Projects negative weights and out-of-range nodes back and counts them.
   transport::ClipReport clip(std::span<double> y) const;
   /// DQMOM source statistics of state y (the per-cell solve outcomes).
