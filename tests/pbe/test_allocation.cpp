@@ -66,12 +66,15 @@ TEST(Allocation, DqmomSolveAllocatesNothing) {
   const std::vector<double> third = {1.0 / 3, 1.0 / 3, 1.0 / 3};
   DqmomSolver solver;
   DqmomSolver strict(1e-6, 0.5);
+  DqmomDerivatives derivatives;
   const long before = allocations;
   for (int n = 1; n <= 8; ++n) {
     solver.compute(weights[n - 1], nodes[n - 1], chi[n - 1], psi[n - 1]);
     EXPECT_EQ(solver.info(), DqmomStatus::solved) << n;
     strict.compute(weights[n - 1], nodes[n - 1], chi[n - 1]);
+    solver.derivatives(weights[n - 1], nodes[n - 1], chi[n - 1], derivatives);
   }
+  solver.derivatives(third, coincident, third, derivatives);
   solver.compute(third, coincident, third);
   EXPECT_EQ(solver.info(), DqmomStatus::merged);
   solver.compute(third, coincident, std::vector<double>{});  // invalid sizes; vector{} is empty

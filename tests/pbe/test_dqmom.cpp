@@ -419,3 +419,79 @@ TEST(Dqmom, LightNodeIsLeftOutAndTheOthersSolvedAsWithoutIt) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Central difference quotient of the sources with respect to input j (a node for j < n, chi
+/// of node j - n otherwise).
+void source_quotient(const std::vector<double>& weights, const std::vector<double>& nodes,
+                     const std::vector<double>& chi, int j, double step, std::vector<double>& dphi,
+                     std::vector<double>& dsigma) {
+  const int n = static_cast<int>(nodes.size());
+  std::vector<double> xi_plus = nodes, xi_minus = nodes, chi_plus = chi, chi_minus = chi;
+  (j < n ? xi_plus[j] : chi_plus[j - n]) += step;
+  (j < n ? xi_minus[j] : chi_minus[j - n]) -= step;
+  DqmomSolver plus, minus;
+  plus.compute(weights, xi_plus, chi_plus);
+  minus.compute(weights, xi_minus, chi_minus);
+  for (int a = 0; a < n; ++a) {
+    dphi[a] = (plus.c_phi()[a] - minus.c_phi()[a]) / (2 * step);
+    dsigma[a] = (plus.c_sigma()[a] - minus.c_sigma()[a]) / (2 * step);
+  }
+}
+
+}  // namespace
+
+// The exact Jacobian's source part: Eq. 5.20 differentiated by the implicit function theorem
+// against difference quotients of the solve, for n = 2..5 nodes of chute sizes.
+TEST(Dqmom, DerivativesMatchDifferenceQuotientsOfTheSolve) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 2 + trial % 4;
+    std::vector<double> weights(n), nodes(n), chi(n);
+    for (int a = 0; a < n; ++a) {
+      weights[a] = 0.1 + u(rng);
+      nodes[a] = 1e-3 * (0.5 + a + 0.6 * u(rng));  // separated: status solved
+      chi[a] = 1e-7 * u(rng);
+    }
+    DqmomSolver solver;
+    DqmomDerivatives exact;
+    solver.derivatives(weights, nodes, chi, exact);
+    ASSERT_EQ(solver.info(), DqmomStatus::solved);
+    std::vector<double> dphi(n), dsigma(n);
+    for (int j = 0; j < 2 * n; ++j) {
+      const double scale = j < n ? 1e-3 : 1e-7;  // of the input
+      source_quotient(weights, nodes, chi, j, 1e-6 * scale, dphi, dsigma);
+      double largest = 0.0;
+      for (int a = 0; a < n; ++a)
+        largest = std::max({largest, std::abs(dphi[a]), std::abs(dsigma[a]) / 1e-3});
+      for (int a = 0; a < n; ++a) {
+        EXPECT_NEAR(exact.phi[a][j], dphi[a], 1e-6 * largest) << "n " << n << " j " << j;
+        EXPECT_NEAR(exact.sigma[a][j], dsigma[a], 1e-6 * largest * 1e-3) << "n " << n << " j " << j;
+      }
+    }
+  }
+}
+
+// Merged nodes: the sources stay linear in chi for the clusters found.
+TEST(Dqmom, MergedDerivativesInChiAreTheSolveOfUnitChi) {
+  const std::vector<double> weights{0.3, 0.3, 0.4}, nodes{1e-3, 1e-3 * (1 + 1e-9), 2e-3},
+      chi{1e-7, 2e-7, 3e-7};
+  DqmomSolver solver;
+  DqmomDerivatives exact;
+  solver.derivatives(weights, nodes, chi, exact);
+  ASSERT_EQ(solver.info(), DqmomStatus::merged);
+  std::vector<double> dphi(3), dsigma(3);
+  for (int b = 0; b < 3; ++b) {
+    source_quotient(weights, nodes, chi, 3 + b, 1e-9, dphi, dsigma);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(exact.phi[a][3 + b], dphi[a], 1e-6 * std::abs(dphi[a]) + 1e-3);
+      EXPECT_NEAR(exact.sigma[a][3 + b], dsigma[a], 1e-6 * std::abs(dsigma[a]) + 1e-6);
+    }
+  }
+  // derivatives() leaves the solver holding compute() of the real input.
+  DqmomSolver plain;
+  plain.compute(weights, nodes, chi);
+  for (int a = 0; a < 3; ++a) EXPECT_EQ(solver.c_phi()[a], plain.c_phi()[a]);
+}

@@ -49,6 +49,42 @@ struct RandomState {
   }
 };
 
+/// The local inputs of `random` (kMaxLocalInputs order) with input j moved by `step`, and its
+/// state rebuilt from them (moments and M1/M0 of the moved weights and nodes).
+struct MovedState {
+  std::vector<double> phi, xi;
+  LocalState state;
+  MovedState(const RandomState& random, int j, double step)
+      : phi(random.phi), xi(random.xi), state(random.state) {
+    const int n = random.state.nodes;
+    if (j < n) phi[j] += step;
+    if (j >= n && j < 2 * n) xi[j - n] += step;
+    if (j == 2 * n) state.shear_rate += step;
+    if (j == 2 * n + 1) state.pressure += step;
+    state.weights = phi;
+    state.node_sizes = xi;
+    for (double& m : state.moments) m = 0.0;
+    for (int a = 0; a < n; ++a)
+      for (int k = 0; k < 4; ++k) state.moments[k] += phi[a] * std::pow(xi[a], k);
+    state.mean_diameter = state.moments[1] / state.moments[0];
+  }
+};
+
+/// The size of input j of `random` (for the difference-quotient step).
+double input_scale(const RandomState& random, int j) {
+  const int n = random.state.nodes;
+  if (j < n) return random.phi[j];
+  if (j < 2 * n) return random.xi[j - n];
+  return j == 2 * n ? random.state.shear_rate : random.state.pressure;
+}
+
+/// |exact - central difference quotient| <= 1e-6 of the derivative's scale (the largest
+/// |d f/d input_j| x input_j of the row, so that a derivative that is zero is checked too).
+void expect_close_derivative(double exact, double quotient, double row_scale,
+                             const std::string& what) {
+  EXPECT_LE(std::abs(exact - quotient), 1e-6 * row_scale + 1e-300) << what;
+}
+
 /// Every declared bound, crossed by a value just outside it, is refused naming the key.
 template <class Make>
 void expect_ranges_enforced(const ClosureInfo& info, Make make) {
@@ -121,6 +157,59 @@ TEST_P(EverySegregationVelocity, IsFiniteOnRandomStatesAndKeepsWhatItClaims) {
   }
 }
 
+// derivatives() (the exact Jacobian's input) against central difference quotients of compute()
+// on random states: a closure whose derivatives are wrong fails here, not in a Newton stall.
+TEST_P(EverySegregationVelocity, DerivativesMatchDifferenceQuotients) {
+  for (const auto& info : segregation_velocity_catalog()) {
+    if (info.name != GetParam()) continue;
+    ClosureParameters parameters = example_parameters(info);
+    auto closure = make_segregation_velocity(GetParam(), parameters);
+    struct Comparison {
+      double exact, quotient, row_scale;
+      std::string what;
+    };
+    std::vector<Comparison> comparisons;
+    double closure_scale = 0.0;  // the largest derivative x input over all states
+    std::mt19937 rng(17);
+    for (int trial = 0; trial < 60; ++trial) {
+      RandomState random(rng, 1 + trial % 6);
+      const int n = random.state.nodes;
+      SegregationDerivatives exact;
+      closure->derivatives(random.state, exact);
+      const int inputs = local_input_count(n);
+      std::vector<double> quotient(2 * n * inputs);  // [component][node][input]
+      for (int j = 0; j < inputs; ++j) {
+        const double h = 1e-6 * std::max(input_scale(random, j), 1e-12);
+        std::vector<double> xp(n), zp(n), xm(n), zm(n);
+        closure->compute(MovedState(random, j, h).state, xp, zp);
+        closure->compute(MovedState(random, j, -h).state, xm, zm);
+        for (int a = 0; a < n; ++a) {
+          quotient[a * inputs + j] = (xp[a] - xm[a]) / (2.0 * h) * input_scale(random, j);
+          quotient[(n + a) * inputs + j] = (zp[a] - zm[a]) / (2.0 * h) * input_scale(random, j);
+        }
+      }
+      for (int row = 0; row < 2 * n; ++row) {
+        double row_scale = 0.0;
+        for (int j = 0; j < inputs; ++j)
+          row_scale = std::max(row_scale, std::abs(quotient[row * inputs + j]));
+        closure_scale = std::max(closure_scale, row_scale);
+        const int a = row % n;
+        for (int j = 0; j < inputs; ++j) {
+          const double value = (row < n ? exact.x[a][j] : exact.z[a][j]) * input_scale(random, j);
+          comparisons.push_back({value, quotient[row * inputs + j], row_scale,
+                                 GetParam() + " trial " + std::to_string(trial) +
+                                     (row < n ? " x" : " z") + " node " + std::to_string(a) +
+                                     " input " + std::to_string(j)});
+        }
+      }
+    }
+    // A row whose derivatives vanish (one node: v = 0) is compared on the closure's scale.
+    for (const Comparison& c : comparisons)
+      expect_close_derivative(c.exact, c.quotient, std::max(c.row_scale, 1e-4 * closure_scale),
+                              c.what);
+  }
+}
+
 TEST_P(EverySegregationVelocity, EnforcesItsDeclaredParameterRanges) {
   for (const auto& info : segregation_velocity_catalog())
     if (info.name == GetParam()) expect_ranges_enforced(info, make_segregation_velocity);
@@ -154,6 +243,34 @@ TEST_P(EveryDiffusivity, IsNonNegativeAndFiniteOnRandomStates) {
   }
 }
 
+TEST_P(EveryDiffusivity, DerivativesMatchDifferenceQuotients) {
+  for (const auto& info : diffusivity_catalog()) {
+    if (info.name != GetParam()) continue;
+    ClosureParameters parameters = example_parameters(info);
+    auto closure = make_diffusivity(GetParam(), parameters);
+    std::mt19937 rng(19);
+    for (int trial = 0; trial < 60; ++trial) {
+      RandomState random(rng, 1 + trial % 6);
+      const int inputs = local_input_count(random.state.nodes);
+      double exact[kMaxLocalInputs];
+      closure->derivatives(random.state, exact);
+      std::vector<double> quotient(inputs);
+      double scale = 0.0;
+      for (int j = 0; j < inputs; ++j) {
+        const double h = 1e-6 * std::max(input_scale(random, j), 1e-12);
+        quotient[j] = (closure->compute(MovedState(random, j, h).state) -
+                       closure->compute(MovedState(random, j, -h).state)) /
+                      (2.0 * h) * input_scale(random, j);
+        scale = std::max(scale, std::abs(quotient[j]));
+      }
+      for (int j = 0; j < inputs; ++j)
+        expect_close_derivative(
+            exact[j] * input_scale(random, j), quotient[j], scale,
+            GetParam() + " trial " + std::to_string(trial) + " input " + std::to_string(j));
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Registered, EveryDiffusivity, ::testing::ValuesIn(diffusivity_names()));
 
 class EveryScheme : public ::testing::TestWithParam<std::string> {};
@@ -175,6 +292,25 @@ TEST_P(EveryScheme, StaysInTheTvdRegionAndVanishesAtExtrema) {
   }
   if (scheme->info().order >= 2) {
     EXPECT_DOUBLE_EQ(scheme->slope(0.3, 0.3), 0.3) << GetParam();
+  }
+}
+
+TEST_P(EveryScheme, SlopeDerivativesMatchDifferenceQuotients) {
+  auto scheme = make_advection_scheme(GetParam());
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double a = u(rng), b = u(rng);
+    // Away from the kinks (sign changes, |a| = |b| for minmod) the slope is smooth.
+    if (std::abs(a) < 1e-3 || std::abs(b) < 1e-3 || std::abs(std::abs(a) - std::abs(b)) < 1e-3)
+      continue;
+    double d_backward = 0.0, d_forward = 0.0;
+    scheme->slope_derivatives(a, b, d_backward, d_forward);
+    const double h = 1e-7;
+    EXPECT_NEAR(d_backward, (scheme->slope(a + h, b) - scheme->slope(a - h, b)) / (2 * h), 1e-6)
+        << GetParam() << " at (" << a << ", " << b << ")";
+    EXPECT_NEAR(d_forward, (scheme->slope(a, b + h) - scheme->slope(a, b - h)) / (2 * h), 1e-6)
+        << GetParam() << " at (" << a << ", " << b << ")";
   }
 }
 

@@ -17,8 +17,8 @@ void TransportOperator::compute_cell_diffusivity(std::span<const double> y,
   for (std::size_t c = 0; c < grid_.cells(); ++c) {
     LocalState state;
     fill_state(state, y.data() + c * layout_.cell_stride + layout_.offset_phi,
-               workspace_.blended_node.data() + c * nodes_,
-               detail::cell_value(flow.shear_rate, c), detail::cell_value(flow.pressure, c));
+               workspace_.blended_node.data() + c * nodes_, detail::cell_value(flow.shear_rate, c),
+               detail::cell_value(flow.pressure, c));
     const double d = diffusivity_->compute(state);
     workspace_.diffusivity[c] = std::isfinite(d) && d > 0.0 ? d : 0.0;
   }

@@ -6,12 +6,15 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class ConstantDiffusivity final : public Diffusivity {
+class ConstantDiffusivity final : public DifferentiableDiffusivity<ConstantDiffusivity> {
  public:
   explicit ConstantDiffusivity(const ClosureParameters& parameters)
       : value_(parameters.required("D", "diffusivity D [m^2/s]")) {}
   const ClosureInfo& info() const override { return constant_diffusivity_info(); }
-  double compute(const LocalState&) const override { return value_; }
+  template <class T>
+  T diffusivity(const BasicLocalState<T>&) const {
+    return T(value_);
+  }
   bool identically_zero() const override { return value_ == 0.0; }
   bool depends_on_shear_rate() const override { return false; }
 

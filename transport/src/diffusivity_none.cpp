@@ -5,10 +5,13 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class NoDiffusivity final : public Diffusivity {
+class NoDiffusivity final : public DifferentiableDiffusivity<NoDiffusivity> {
  public:
   const ClosureInfo& info() const override { return no_diffusivity_info(); }
-  double compute(const LocalState&) const override { return 0.0; }
+  template <class T>
+  T diffusivity(const BasicLocalState<T>&) const {
+    return T(0.0);
+  }
   bool identically_zero() const override { return true; }
   bool depends_on_shear_rate() const override { return false; }
 };

@@ -8,14 +8,16 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class ShearDiffusivity final : public Diffusivity {
+class ShearDiffusivity final : public DifferentiableDiffusivity<ShearDiffusivity> {
  public:
   explicit ShearDiffusivity(const ClosureParameters& parameters)
       : coefficient_(parameters.required("b", "dimensionless diffusion coefficient b [-]")) {}
   const ClosureInfo& info() const override { return shear_diffusivity_info(); }
-  double compute(const LocalState& state) const override {
-    const double d = state.mean_diameter > 0.0 ? state.mean_diameter : 0.0;
-    return coefficient_ * std::abs(state.shear_rate) * d * d;
+  template <class T>
+  T diffusivity(const BasicLocalState<T>& state) const {
+    using std::abs;
+    const T d = state.mean_diameter > 0.0 ? state.mean_diameter : T(0.0);
+    return coefficient_ * abs(state.shear_rate) * d * d;
   }
   bool identically_zero() const override { return coefficient_ == 0.0; }
 

@@ -14,15 +14,18 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class ShearMeanSquareDiffusivity final : public Diffusivity {
+class ShearMeanSquareDiffusivity final
+    : public DifferentiableDiffusivity<ShearMeanSquareDiffusivity> {
  public:
   explicit ShearMeanSquareDiffusivity(const ClosureParameters& parameters)
       : coefficient_(parameters.required("b", "dimensionless diffusion coefficient b [-]")) {}
   const ClosureInfo& info() const override { return shear_mean_square_diffusivity_info(); }
-  double compute(const LocalState& state) const override {
-    const double m0 = state.moments[0];
-    const double mean_square = m0 > 0.0 && state.moments[2] > 0.0 ? state.moments[2] / m0 : 0.0;
-    return coefficient_ * std::abs(state.shear_rate) * mean_square;
+  template <class T>
+  T diffusivity(const BasicLocalState<T>& state) const {
+    using std::abs;
+    const T& m0 = state.moments[0];
+    const T mean_square = m0 > 0.0 && state.moments[2] > 0.0 ? state.moments[2] / m0 : T(0.0);
+    return coefficient_ * abs(state.shear_rate) * mean_square;
   }
   bool identically_zero() const override { return coefficient_ == 0.0; }
 

@@ -1,9 +1,11 @@
 #pragma once
 // Declarations of the plug-ins (private): each is defined in its own file and registered by
 // one line in the matching registry file.
+#include <algorithm>
 #include <memory>
 
 #include "polyseg/transport/advection_scheme.hpp"
+#include "polyseg/transport/differentiable.hpp"
 #include "polyseg/transport/diffusivity.hpp"
 #include "polyseg/transport/segregation_velocity.hpp"
 
@@ -11,10 +13,20 @@ namespace polyseg::transport::detail {
 
 /// velocity[a] = scale (velocity[a] - sum_b c_b velocity[b]), c_b = phi_b/M0 (M0 > 0): the
 /// velocities of the nodes relative to the mixture, so sum_a phi_a velocity[a] = 0.
-inline void relative_to_mixture(const LocalState& state, double scale, std::span<double> velocity) {
-  double weighted = 0.0;
+/// Zeroes the velocities of every node and says whether the state is a mixture the
+/// size-ratio closures act on (M1/M0 > 0 and M0 > 0); they return zero velocities otherwise.
+template <class T>
+bool zero_velocities_unless_mixture(const BasicLocalState<T>& state, T* velocity_x, T* velocity_z) {
+  std::fill(velocity_x, velocity_x + state.nodes, T(0.0));
+  std::fill(velocity_z, velocity_z + state.nodes, T(0.0));
+  return state.mean_diameter > 0.0 && state.moments[0] > 0.0;
+}
+
+template <class T>
+void relative_to_mixture(const BasicLocalState<T>& state, const T& scale, T* velocity) {
+  T weighted = 0.0;
   for (int a = 0; a < state.nodes; ++a) weighted += state.weights[a] * velocity[a];
-  const double shift = weighted / state.moments[0];
+  const T shift = weighted / state.moments[0];
   for (int a = 0; a < state.nodes; ++a) velocity[a] = scale * (velocity[a] - shift);
 }
 

@@ -20,6 +20,12 @@ class Minmod final : public AdvectionScheme {
     if (backward * forward <= 0.0) return 0.0;
     return std::copysign(std::min(std::abs(backward), std::abs(forward)), backward);
   }
+  void slope_derivatives(double backward, double forward, double& d_backward,
+                         double& d_forward) const override {
+    d_backward = d_forward = 0.0;
+    if (backward * forward <= 0.0) return;
+    (std::abs(forward) < std::abs(backward) ? d_forward : d_backward) = 1.0;
+  }
 };
 
 }  // namespace

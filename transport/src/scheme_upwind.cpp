@@ -13,6 +13,9 @@ class Upwind final : public AdvectionScheme {
     return info;
   }
   double slope(double, double) const override { return 0.0; }
+  void slope_derivatives(double, double, double& d_backward, double& d_forward) const override {
+    d_backward = d_forward = 0.0;
+  }
 };
 
 }  // namespace

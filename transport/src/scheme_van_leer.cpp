@@ -17,6 +17,14 @@ class VanLeer final : public AdvectionScheme {
     const double product = backward * forward;
     return product > 0.0 ? 2.0 * product / (backward + forward) : 0.0;
   }
+  void slope_derivatives(double backward, double forward, double& d_backward,
+                         double& d_forward) const override {
+    d_backward = d_forward = 0.0;
+    if (!(backward * forward > 0.0)) return;
+    const double sum = backward + forward;
+    d_backward = 2.0 * forward * forward / (sum * sum);
+    d_forward = 2.0 * backward * backward / (sum * sum);
+  }
 };
 
 }  // namespace

@@ -25,7 +25,7 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class GajjarGraySegregation final : public SegregationVelocity {
+class GajjarGraySegregation final : public DifferentiableSegregation<GajjarGraySegregation> {
  public:
   explicit GajjarGraySegregation(const ClosureParameters& parameters)
       : coefficient_(parameters.required("B", "segregation coefficient B [-]")),
@@ -33,23 +33,23 @@ class GajjarGraySegregation final : public SegregationVelocity {
 
   const ClosureInfo& info() const override { return gajjar_gray_segregation_info(); }
 
-  void compute(const LocalState& state, std::span<double> velocity_x,
-               std::span<double> velocity_z) const override {
-    std::fill(velocity_x.begin(), velocity_x.end(), 0.0);
-    std::fill(velocity_z.begin(), velocity_z.end(), 0.0);
-    const double mean = state.mean_diameter;
-    const double m0 = state.moments[0];
-    if (!(mean > 0.0) || !(m0 > 0.0)) return;
-    const double scale = coefficient_ * std::abs(state.shear_rate) * mean;
+  template <class T>
+  void velocities(const BasicLocalState<T>& state, T* velocity_x, T* velocity_z) const {
+    using std::abs;
+    using std::log;
+    if (!zero_velocities_unless_mixture(state, velocity_x, velocity_z)) return;
+    const T& mean = state.mean_diameter;
+    const T& m0 = state.moments[0];
+    const T scale = coefficient_ * abs(state.shear_rate) * mean;
     for (int a = 0; a < state.nodes; ++a) {
-      const double xi_a = state.node_sizes[a];
+      const T& xi_a = state.node_sizes[a];
       if (!(xi_a > 0.0)) continue;
-      double sum = 0.0;
+      T sum = 0.0;
       for (int b = 0; b < state.nodes; ++b) {
-        const double xi_b = state.node_sizes[b];
+        const T& xi_b = state.node_sizes[b];
         if (b == a || !(xi_b > 0.0)) continue;
-        const double smaller = xi_a < xi_b ? state.weights[a] : state.weights[b];
-        sum += std::log(xi_a / xi_b) * (1.0 - asymmetry_ * smaller / m0) * state.weights[b];
+        const T& smaller = xi_a < xi_b ? state.weights[a] : state.weights[b];
+        sum += log(xi_a / xi_b) * (1.0 - asymmetry_ * smaller / m0) * state.weights[b];
       }
       velocity_z[a] = scale * sum / m0;
     }

@@ -18,7 +18,7 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class MarksSegregation final : public SegregationVelocity {
+class MarksSegregation final : public DifferentiableSegregation<MarksSegregation> {
  public:
   explicit MarksSegregation(const ClosureParameters& parameters)
       : drag_(parameters.required("c", "inter-particle drag coefficient c [s^-2]")),
@@ -26,19 +26,20 @@ class MarksSegregation final : public SegregationVelocity {
 
   const ClosureInfo& info() const override { return marks_segregation_info(); }
 
-  void compute(const LocalState& state, std::span<double> velocity_x,
-               std::span<double> velocity_z) const override {
-    const double mean = state.mean_diameter;
+  template <class T>
+  void velocities(const BasicLocalState<T>& state, T* velocity_x, T* velocity_z) const {
+    using std::abs;
+    const T& mean = state.mean_diameter;
     if (!(mean > 0.0)) {
-      std::fill(velocity_x.begin(), velocity_x.end(), 0.0);
-      std::fill(velocity_z.begin(), velocity_z.end(), 0.0);
+      std::fill(velocity_x, velocity_x + state.nodes, T(0.0));
+      std::fill(velocity_z, velocity_z + state.nodes, T(0.0));
       return;
     }
-    const double scale = std::abs(state.shear_rate) * state.gravity / drag_;
-    const double normal = scale * state.cos_inclination;
-    const double along = x_factor_ * scale * state.sin_inclination;
+    const T scale = abs(state.shear_rate) * (state.gravity / drag_);
+    const T normal = scale * state.cos_inclination;
+    const T along = x_factor_ * scale * state.sin_inclination;
     for (int a = 0; a < state.nodes; ++a) {
-      const double excess = state.node_sizes[a] / mean - 1.0;
+      const T excess = state.node_sizes[a] / mean - 1.0;
       velocity_z[a] = normal * excess;
       velocity_x[a] = along * excess;
     }

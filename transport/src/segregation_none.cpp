@@ -7,13 +7,13 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class NoSegregation final : public SegregationVelocity {
+class NoSegregation final : public DifferentiableSegregation<NoSegregation> {
  public:
   const ClosureInfo& info() const override { return no_segregation_info(); }
-  void compute(const LocalState&, std::span<double> velocity_x,
-               std::span<double> velocity_z) const override {
-    std::fill(velocity_x.begin(), velocity_x.end(), 0.0);
-    std::fill(velocity_z.begin(), velocity_z.end(), 0.0);
+  template <class T>
+  void velocities(const BasicLocalState<T>& state, T* velocity_x, T* velocity_z) const {
+    std::fill(velocity_x, velocity_x + state.nodes, T(0.0));
+    std::fill(velocity_z, velocity_z + state.nodes, T(0.0));
   }
   bool identically_zero() const override { return true; }
 };

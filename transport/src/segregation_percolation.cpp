@@ -15,28 +15,28 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class PercolationSegregation final : public SegregationVelocity {
+class PercolationSegregation final : public DifferentiableSegregation<PercolationSegregation> {
  public:
   explicit PercolationSegregation(const ClosureParameters& parameters)
       : coefficient_(parameters.required("A", "percolation coefficient A [-]")) {}
 
   const ClosureInfo& info() const override { return percolation_segregation_info(); }
 
-  void compute(const LocalState& state, std::span<double> velocity_x,
-               std::span<double> velocity_z) const override {
-    std::fill(velocity_x.begin(), velocity_x.end(), 0.0);
-    std::fill(velocity_z.begin(), velocity_z.end(), 0.0);
-    const double mean = state.mean_diameter;
-    const double m0 = state.moments[0];
+  template <class T>
+  void velocities(const BasicLocalState<T>& state, T* velocity_x, T* velocity_z) const {
+    using std::abs;
+    using std::expm1;
     const double nu = state.solid_fraction;
-    if (!(mean > 0.0) || !(m0 > 0.0) || !(nu > 0.0 && nu < 1.0)) return;
-    const double exponent = 3.0 * nu / (1.0 - nu) / mean;
+    if (!zero_velocities_unless_mixture(state, velocity_x, velocity_z) || !(nu > 0.0 && nu < 1.0))
+      return;
+    const T& mean = state.mean_diameter;
+    const T exponent = (3.0 * nu / (1.0 - nu)) / mean;
     for (int a = 0; a < state.nodes; ++a) {
       // P/(1 - P) = 1/(exp(x) - 1) with x = -ln P > 0 (expm1 keeps it exact for small x).
-      const double x = exponent * std::max(state.node_sizes[a], 0.0);
-      velocity_z[a] = x > 0.0 ? 1.0 / std::expm1(x) : 0.0;
+      const T x = state.node_sizes[a] > 0.0 ? exponent * state.node_sizes[a] : T(0.0);
+      velocity_z[a] = x > 0.0 ? 1.0 / expm1(x) : T(0.0);
     }
-    relative_to_mixture(state, -coefficient_ * std::abs(state.shear_rate) * mean, velocity_z);
+    relative_to_mixture(state, -coefficient_ * abs(state.shear_rate) * mean, velocity_z);
   }
 
  private:

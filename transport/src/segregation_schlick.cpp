@@ -21,25 +21,24 @@ namespace polyseg::transport::detail {
 
 namespace {
 
-class SchlickSegregation final : public SegregationVelocity {
+class SchlickSegregation final : public DifferentiableSegregation<SchlickSegregation> {
  public:
   explicit SchlickSegregation(const ClosureParameters& parameters)
       : coefficient_(parameters.required("C", "percolation coefficient C [-]")) {}
 
   const ClosureInfo& info() const override { return schlick_segregation_info(); }
 
-  void compute(const LocalState& state, std::span<double> velocity_x,
-               std::span<double> velocity_z) const override {
-    std::fill(velocity_x.begin(), velocity_x.end(), 0.0);
-    std::fill(velocity_z.begin(), velocity_z.end(), 0.0);
-    const double mean = state.mean_diameter;
-    const double m0 = state.moments[0];
-    if (!(mean > 0.0) || !(m0 > 0.0)) return;
+  template <class T>
+  void velocities(const BasicLocalState<T>& state, T* velocity_x, T* velocity_z) const {
+    using std::abs;
+    using std::log;
+    if (!zero_velocities_unless_mixture(state, velocity_x, velocity_z)) return;
+    const T& mean = state.mean_diameter;
     for (int a = 0; a < state.nodes; ++a) {
-      const double xi = state.node_sizes[a];
-      velocity_z[a] = xi > 0.0 ? std::log(xi / mean) : 0.0;
+      const T& xi = state.node_sizes[a];
+      velocity_z[a] = xi > 0.0 ? log(xi / mean) : T(0.0);
     }
-    relative_to_mixture(state, coefficient_ * std::abs(state.shear_rate) * mean, velocity_z);
+    relative_to_mixture(state, coefficient_ * abs(state.shear_rate) * mean, velocity_z);
   }
 
  private:

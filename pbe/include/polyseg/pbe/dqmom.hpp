@@ -51,6 +51,14 @@
 namespace polyseg::pbe {
 
 enum class DqmomStatus { solved, merged, singular, invalid_input };
+
+/// Derivatives of the sources c^phi_a, c^sigma_a (DqmomSolver::derivatives): phi[a][j] and
+/// sigma[a][j] for input j = b (the node xi_b) or n + b (chi_b). The sources do not depend on
+/// the weights (Eq. 5.20 holds none) except through which nodes are light.
+struct DqmomDerivatives {
+  double phi[kMaxNodes][2 * kMaxNodes];
+  double sigma[kMaxNodes][2 * kMaxNodes];
+};
 const char* to_string(DqmomStatus status);
 
 class DqmomSolver {
@@ -71,6 +79,16 @@ class DqmomSolver {
   /// range) and message() saying what is wrong.
   DqmomSolver& compute(std::span<const double> weights, std::span<const double> nodes,
                        std::span<const double> chi, std::span<const double> psi = {});
+
+  /// compute(weights, nodes, chi) and the derivatives of its sources (an exact Jacobian's
+  /// part, thesis Eq. 5.20 differentiated): for status solved by the implicit function
+  /// theorem, A(xi) dc = d b(xi, chi) - dA(xi) c, solved with the LU of A in the centred and
+  /// scaled node coordinates; merged: the sources are linear in chi for the clusters found, so
+  /// d/d chi_b is the solve for chi = e_b, and d/d xi is left zero (the clustering is a
+  /// regularisation of nodes closer than the merge tolerance, where the sources are not
+  /// differentiable); singular, invalid input or light nodes: zero. Never allocates.
+  DqmomSolver& derivatives(std::span<const double> weights, std::span<const double> nodes,
+                           std::span<const double> chi, DqmomDerivatives& out);
 
   DqmomStatus info() const { return status_; }
   int size() const { return c_phi_.size(); }

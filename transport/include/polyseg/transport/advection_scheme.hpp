@@ -35,6 +35,10 @@ class AdvectionScheme {
   virtual const SchemeInfo& info() const = 0;
   /// Limited slope from the backward and forward differences of the upwind cell.
   virtual double slope(double backward, double forward) const = 0;
+  /// d slope / d backward and d slope / d forward (the exact Jacobian; at a limiter's kink the
+  /// derivative of the branch slope() takes).
+  virtual void slope_derivatives(double backward, double forward, double& d_backward,
+                                 double& d_forward) const = 0;
 };
 
 /// Throws std::invalid_argument for an unknown name, listing the valid ones.

@@ -6,13 +6,15 @@
 // allocates, never NaN/Inf. Registered: "none" (D = 0: the operator then computes neither
 // diffusion fluxes nor DQMOM sources), "constant" (D), "shear" (D = b |gamma_dot| d^2 with
 // the moment-averaged diameter d = M1/M0, as thesis Eq. 6.9), "shear_mean_square"
-// (D = b |gamma_dot| M2/M0).
+// (D = b |gamma_dot| M2/M0). DifferentiableDiffusivity (differentiable.hpp) gives compute() and
+// exact derivatives() from one formula templated on its scalar.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "polyseg/transport/closure_parameters.hpp"
 #include "polyseg/transport/local_state.hpp"
+#include "polyseg/transport/segregation_velocity.hpp"
 
 namespace polyseg::transport {
 
@@ -21,6 +23,9 @@ class Diffusivity {
   virtual ~Diffusivity() = default;
   virtual const ClosureInfo& info() const = 0;
   virtual double compute(const LocalState& state) const = 0;
+  /// gradient[j] = dD/d(input j) at `state`, j < 2n + 2 in the order of kMaxLocalInputs
+  /// (segregation_velocity.hpp); the diffusivity is the one of compute(), clipped there to >= 0.
+  virtual void derivatives(const LocalState& state, double* gradient) const = 0;
   /// True when D = 0 for every state: no diffusion and no sources are computed at all.
   virtual bool identically_zero() const { return false; }
   /// False only when D never reads LocalState::shear_rate. A caller that builds Jacobian

@@ -7,18 +7,23 @@
 // k = 0..3, and mean_diameter = M1/M0 (Eq. 2.50), 0 when M0 <= 0 or M1 <= 0 (a closure
 // must then return zero rather than divide by it). A node whose weight is below the
 // operator's min_weight has no defined size: its node entry holds the local mean diameter.
+//
+// The state is a template of its scalar so that a closure written once as a template of it
+// (differentiable.hpp) is evaluated in double and differentiated with dual numbers (dual.hpp);
+// the constants of the material stay double.
 #include <span>
 
 namespace polyseg::transport {
 
-struct LocalState {
+template <class Scalar>
+struct BasicLocalState {
   int nodes = 0;
-  std::span<const double> weights;         ///< phi_a [-] (void-free volume fractions)
-  std::span<const double> node_sizes;      ///< xi_a [m]
-  double moments[4] = {0, 0, 0, 0};        ///< M_0..M_3
-  double mean_diameter = 0.0;              ///< M1/M0 [m]
-  double shear_rate = 0.0;                 ///< |gamma_dot| [1/s]
-  double pressure = 0.0;                   ///< [Pa]
+  std::span<const Scalar> weights;         ///< phi_a [-] (void-free volume fractions)
+  std::span<const Scalar> node_sizes;      ///< xi_a [m]
+  Scalar moments[4] = {0, 0, 0, 0};        ///< M_0..M_3
+  Scalar mean_diameter = 0.0;              ///< M1/M0 [m]
+  Scalar shear_rate = 0.0;                 ///< |gamma_dot| [1/s]
+  Scalar pressure = 0.0;                   ///< [Pa]
   double gravity = 0.0;                    ///< g [m/s^2]
   double inclination = 0.0;                ///< theta [rad]
   double cos_inclination = 1.0;            ///< cos(theta), precomputed
@@ -27,5 +32,7 @@ struct LocalState {
   std::span<const double> node_densities;  ///< per node [kg/m^3] (empty: all rho*)
   double solid_fraction = 0.0;             ///< nu [-]
 };
+
+using LocalState = BasicLocalState<double>;
 
 }  // namespace polyseg::transport
