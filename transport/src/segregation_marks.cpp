@@ -35,7 +35,7 @@ class MarksSegregation final : public DifferentiableSegregation<MarksSegregation
       std::fill(velocity_z, velocity_z + state.nodes, T(0.0));
       return;
     }
-    const T scale = abs(state.shear_rate) * (state.gravity / drag_);
+    const T scale = abs(state.shear_rate) * state.gravity / drag_;
     const T normal = scale * state.cos_inclination;
     const T along = x_factor_ * scale * state.sin_inclination;
     for (int a = 0; a < state.nodes; ++a) {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "operator_access.hpp"
+#include "kernels.hpp"
 
 namespace polyseg::transport {
 
@@ -72,28 +72,19 @@ void TransportOperator::check_sizes(std::span<const double> y, const FlowFields&
 }
 
 void TransportOperator::compute_nodes(std::span<const double> y) const {
-  const std::size_t cells = grid_.cells();
-  const int n = nodes_;
-  double* node = workspace_.node.data();
-  double* trust = workspace_.trust.data();
-  double* blended = workspace_.blended_node.data();
-  for (std::size_t c = 0; c < cells; ++c) {
-    const double* phi = y.data() + c * layout_.cell_stride + layout_.offset_phi;
-    const double* sigma = y.data() + c * layout_.cell_stride + layout_.offset_sigma;
-    double weight_sum = 0.0;
-    double sigma_sum = 0.0;
-    for (int a = 0; a < n; ++a) {
-      weight_sum += phi[a];
-      sigma_sum += sigma[a];
-    }
-    const double mean = weight_sum > 0.0 && sigma_sum > 0.0 ? sigma_sum / weight_sum : 0.0;
-    for (int a = 0; a < n; ++a) {
-      const std::size_t k = c * n + a;
-      node[k] = phi[a] > min_weight_ ? sigma[a] / phi[a] : mean;
-      trust[k] = detail::node_reliability(phi[a], min_weight_);
-      blended[k] = trust[k] * node[k] + (1.0 - trust[k]) * mean;
-    }
+  for (std::size_t c = 0; c < grid_.cells(); ++c) {
+    const double* cell = y.data() + c * layout_.cell_stride;
+    const std::size_t k = c * nodes_;
+    cell_nodes(cell + layout_.offset_phi, cell + layout_.offset_sigma, workspace_.node.data() + k,
+               workspace_.trust.data() + k, workspace_.blended_node.data() + k);
   }
+}
+
+TransportOperator::CellRef<double> TransportOperator::cell_ref(std::span<const double> y,
+                                                               std::size_t c) const {
+  const double* cell = y.data() + c * layout_.cell_stride;
+  return {cell + layout_.offset_phi, cell + layout_.offset_sigma,
+          workspace_.node.data() + c * nodes_, workspace_.trust.data() + c * nodes_};
 }
 
 void TransportOperator::fill_state(LocalState& state, const double* phi, const double* xi,

@@ -201,26 +201,62 @@ class TransportOperator {
   const PhysicalConstants& constants() const { return constants_; }
 
  private:
+  // The kernels below are templates of their scalar: double for the right-hand sides, dual
+  // numbers (dual.hpp) for the exact Jacobian, so that both come from one code
+  // (transport/src/kernels.hpp defines them).
+  template <class S>
   struct Face;
+  template <class S>
+  struct CellRef;
   void check_sizes(std::span<const double> y, const FlowFields& flow, std::span<const double> ydot,
                    const char* caller) const;
   void compute_nodes(std::span<const double> y) const;
+  /// The nodes, their trust and the blended nodes of one cell from its phi and sigma.
+  template <class S>
+  void cell_nodes(const S* phi, const S* sigma, S* node, S* trust, S* blended) const;
   /// The closures' local state from the weights phi and the (blended) nodes xi.
   void fill_state(LocalState& state, const double* phi, const double* xi, double shear,
                   double pressure) const;
+  struct ValueState;
+  /// The double local state of weights phi and nodes xi of scalar S, held by `values`.
+  template <class S>
+  const LocalState& value_state(ValueState& values, const S* phi, const S* xi, const S& shear,
+                                double pressure) const;
+  /// Segregation velocities (z or x component) of the closure on a local state.
+  template <class S>
+  void closure_velocities(const S* phi, const S* xi, const S& shear, double pressure, bool z_face,
+                          S* velocity) const;
+  /// The diffusivity of a local state, clipped to >= 0.
+  template <class S>
+  S closure_diffusivity(const S* phi, const S* xi, const S& shear, double pressure) const;
   /// Segregation velocities of the nodes at a face (the closure on the face state).
-  void face_velocities(std::span<const double> y, const FlowFields& flow, std::size_t left,
-                       std::size_t right, bool z_face, double shear, double* velocity) const;
+  template <class S>
+  void face_velocities(const CellRef<S>& left, const CellRef<S>& right, bool z_face, const S& shear,
+                       double pressure, S* velocity) const;
   /// Bulk, segregation and mixture-correction fluxes of every node through one face.
-  void face_fluxes(std::span<const double> y, const FlowFields& flow, std::size_t beyond_left,
-                   std::size_t left, std::size_t right, std::size_t beyond_right, bool z_face,
-                   double bulk, double shear, Face& face) const;
+  template <class S>
+  void face_fluxes(const CellRef<S>& beyond_left, const CellRef<S>& left, const CellRef<S>& right,
+                   const CellRef<S>& beyond_right, bool z_face, const S& bulk, const S& shear,
+                   double pressure, Face<S>& face) const;
+  /// Diffusive flux k (q_R - q_L) of phi and sigma through one face and the face's half of
+  /// chi for each of its cells (zero unless `sources`); false when k = 0 (nothing written).
+  template <class S>
+  bool diffusion_face(const CellRef<S>& left, const CellRef<S>& right, const S& k, bool sources,
+                      S* d_phi, S* d_sigma, S* chi_half) const;
+  /// DQMOM sources of one cell (with its untrusted and light nodes left out and blended, see
+  /// "Untrusted nodes", "Light nodes") added to rate_phi, rate_sigma.
+  template <class S>
+  void cell_sources(const S* phi, const S* node, const S* trust, const S* chi, S* rate_phi,
+                    S* rate_sigma, SourceStats* stats) const;
+  template <class S>
+  void add_sources(const int* nodes, int count, const S& scale, const S* phi, const S* node,
+                   const S* chi, S* rate_phi, S* rate_sigma, SourceStats* stats) const;
+  /// CellRef of cell c of the state and the workspace (the double path).
+  CellRef<double> cell_ref(std::span<const double> y, std::size_t c) const;
   /// Calls visit(left, right, 1/h, face) for every interior z face and every x face.
   template <class Visit>
   void for_each_face(std::span<const double> y, const FlowFields& flow, Visit&& visit) const;
   void compute_cell_diffusivity(std::span<const double> y, const FlowFields& flow) const;
-  void add_sources(std::size_t cell, const int* nodes, int count, double scale, const double* state,
-                   double* rate) const;
 
   Grid grid_;
   int nodes_;

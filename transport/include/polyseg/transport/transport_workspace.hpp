@@ -55,6 +55,8 @@ struct TransportWorkspace {
   std::vector<double> diffusivity;
   /// The per-cell DQMOM source solve (Eq. 5.20); allocates nothing when it computes.
   pbe::DqmomSolver dqmom;
+  /// The source derivatives of the exact Jacobian's solves.
+  pbe::DqmomDerivatives dqmom_derivatives;
   /// Written by add_diffusion_and_sources(), read by TransportOperator::last_source_stats().
   SourceStats source_stats;
 };
