@@ -24,6 +24,7 @@ struct OperatorSpec {
   PhysicalConstants constants;
   bool dqmom_sources = true;
   StateLayout layout;  // cell_stride 0: packed
+  double min_weight = 1e-8;
 };
 
 inline std::unique_ptr<TransportOperator> make_operator(OperatorSpec spec) {
@@ -34,7 +35,7 @@ inline std::unique_ptr<TransportOperator> make_operator(OperatorSpec spec) {
       make_advection_scheme(spec.scheme),
       make_segregation_velocity(spec.segregation, spec.segregation_parameters),
       make_diffusivity(spec.diffusivity, spec.diffusivity_parameters), spec.constants,
-      spec.dqmom_sources);
+      spec.dqmom_sources, spec.min_weight);
 }
 
 inline double& phi_of(std::vector<double>& y, const TransportOperator& op, std::size_t cell,

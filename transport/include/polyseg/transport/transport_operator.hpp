@@ -129,6 +129,23 @@ struct ClipReport {
   long round_off() const { return round_off_weights + round_off_nodes; }
 };
 
+/// Where TransportOperator's exact Jacobian goes: derivatives of the rates it adds with respect
+/// to the state and to the flow fields, which the caller chains with its flow model. Calls may
+/// repeat an entry (the values add up).
+class JacobianSink {
+ public:
+  virtual ~JacobianSink() = default;
+  /// d ydot[row] / d y[column].
+  virtual void state(std::size_t row, std::size_t column, double value) = 0;
+  /// d ydot[row] / d FlowFields::shear_rate_z_faces[face].
+  virtual void face_shear_rate(std::size_t row, std::size_t face, double value) = 0;
+  /// d ydot[row] / d FlowFields::shear_rate[cell].
+  virtual void cell_shear_rate(std::size_t row, std::size_t cell, double value) = 0;
+};
+
+/// Largest node count of the exact Jacobian (its dual numbers are sized at compile time).
+inline constexpr int kMaxExactJacobianNodes = 4;
+
 /// Half-bandwidths of an operator's Jacobian in state-vector indices.
 struct Bandwidth {
   int lower = 0;
@@ -182,6 +199,18 @@ class TransportOperator {
   /// weight_tolerance * size_scale on each sigma_a (sigma carries the node's unit, so a
   /// common tolerance would let its relative error grow as 1/xi); other entries untouched.
   void absolute_tolerances(std::span<double> out, double weight_tolerance, double size_scale) const;
+
+  /// The exact Jacobians of add_advection() and add_diffusion_and_sources() (jacobian.cpp):
+  /// the same kernels run with dual numbers seeded in a face's or a cell's stencil, the
+  /// closures and the DQMOM solve entering through their own derivatives. The pressure and
+  /// the bulk velocity are taken as given (they are not unknowns of a column). Only for a
+  /// single column (nx = 1) of at most kMaxExactJacobianNodes nodes (exact_jacobian()); throws
+  /// std::invalid_argument otherwise.
+  void add_advection_jacobian(std::span<const double> y, const FlowFields& flow,
+                              JacobianSink& sink) const;
+  void add_diffusion_and_sources_jacobian(std::span<const double> y, const FlowFields& flow,
+                                          JacobianSink& sink) const;
+  bool exact_jacobian() const { return grid_.nx() == 1 && nodes_ <= kMaxExactJacobianNodes; }
 
   /// Jacobian bands (nx = 1: the z stencil; nx > 1 the periodic x coupling spans the state).
   Bandwidth advection_bandwidth() const;
@@ -257,6 +286,13 @@ class TransportOperator {
   template <class Visit>
   void for_each_face(std::span<const double> y, const FlowFields& flow, Visit&& visit) const;
   void compute_cell_diffusivity(std::span<const double> y, const FlowFields& flow) const;
+  template <int Nodes, int Slots>
+  void advection_jacobian(std::span<const double> y, const FlowFields& flow,
+                          JacobianSink& sink) const;
+  template <int Nodes>
+  void diffusion_and_sources_jacobian(std::span<const double> y, const FlowFields& flow,
+                                      JacobianSink& sink) const;
+  void check_exact_jacobian(const char* caller) const;
 
   Grid grid_;
   int nodes_;
