@@ -7,6 +7,7 @@ add_library(polyseg_integrators
   src/block_tridiagonal_solver.cpp
   src/damped_newton.cpp
   src/block_jacobian.cpp
+  src/fast_kernels.cpp
   src/registry.cpp)
 add_library(PolySeg::integrators ALIAS polyseg_integrators)
 target_compile_features(polyseg_integrators PUBLIC cxx_std_20)

@@ -11,6 +11,7 @@
 #include "block_jacobian.hpp"
 #include "block_tridiagonal_solver.hpp"
 #include "damped_newton.hpp"
+#include "fast_kernels.hpp"
 #include "kinds.hpp"
 
 namespace polyseg::integrators::detail {
@@ -21,6 +22,14 @@ namespace {
 // damped Newton of a step from rest on the regularised mu(I) flow needs far more than
 // ARKODE's default 3 (docs/stability.md, finding 2).
 constexpr int kFixedStepNewtonIterations = 30;
+
+// Newton iterations per stage of the adaptive methods with the system's own (exact) Jacobian
+// before a step counts as failed (ARKODE's default, kept for difference quotients: 3). With
+// an exact Jacobian the iteration converges where it is allowed a few more steps on the
+// saturating mu(I) stress, and a failed stage costs the whole step and a cut to a quarter: on
+// the default chute scene 5 iterations take 140 steps and 75 Jacobians against 153 and 124
+// with 3 (docs/study.md, "Exact Jacobian").
+constexpr int kExactJacobianNewtonIterations = 5;
 
 constexpr StepperApi kArkStep = POLYSEG_STEPPER_API(ARKStep);
 
@@ -75,8 +84,11 @@ class ArkIntegrator final : public ArkodeBase {
     }
     set_tables(fe != nullptr, fi != nullptr);
     set_step_limits();
-    if (!adaptive() && fi != nullptr)
+    if (fi != nullptr && !adaptive())
       check_flag(ARKStepSetMaxNonlinIters(memory_, kFixedStepNewtonIterations),
+                 "SetMaxNonlinIters");
+    if (fi != nullptr && adaptive() && system_.jacobian)
+      check_flag(ARKStepSetMaxNonlinIters(memory_, kExactJacobianNewtonIterations),
                  "SetMaxNonlinIters");
   }
 
@@ -87,6 +99,7 @@ class ArkIntegrator final : public ArkodeBase {
     const auto mu = std::min<sunindextype>(upper, n - 1);
     matrix_ = SUNBandMatrix(n, mu, ml, context_);
     if (matrix_ == nullptr) throw std::runtime_error("integrator '" + name() + "': SUNBandMatrix");
+    install_fast_band_ops(matrix_);
     if (uses_block_solver()) {
       solver_ = make_block_tridiagonal_solver(n, system_.block_size, context_);
     } else {
@@ -95,8 +108,11 @@ class ArkIntegrator final : public ArkodeBase {
     if (solver_ == nullptr)
       throw std::runtime_error("integrator '" + name() + "': creating the linear solver failed");
     check_flag(ARKStepSetLinearSolver(memory_, solver_, matrix_), "SetLinearSolver");
-    if (uses_block_solver())
+    if (system_.jacobian) {
+      check_flag(ARKStepSetJacFn(memory_, &ArkIntegrator::system_jacobian), "SetJacFn");
+    } else if (uses_block_solver()) {
       check_flag(ARKStepSetJacFn(memory_, &ArkIntegrator::block_jacobian), "SetJacFn");
+    }
     // Rebuild the Newton matrix I - gamma J (from the saved Jacobian, no new difference
     // quotients) whenever gamma changes. With ARKODE's default (only when gamma changes by
     // > 20%) a step shortened to land on an output time converged in one iteration against
@@ -135,6 +151,13 @@ class ArkIntegrator final : public ArkodeBase {
         self->treatment_ == Treatment::implicit ? &ArkodeBase::rhs_both : &ArkodeBase::rhs_implicit;
     return block_tridiagonal_dq_jacobian(f, user_data, t, y, fy, jacobian, weights, step,
                                          self->system_.block_size, work_y, work_f);
+  }
+
+  /// ARKLsJacFn of a system that gives its own Jacobian (OdeSystem::jacobian).
+  static int system_jacobian(double t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user_data,
+                             N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<ArkIntegrator*>(user_data);
+    return self->evaluate_jacobian(t, y, jacobian, self->treatment_ == Treatment::implicit);
   }
 
   void set_tables(bool explicit_terms, bool implicit_terms) {

@@ -1,6 +1,9 @@
 #include "arkode_base.hpp"
 
+#include "fast_kernels.hpp"
+
 #include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_band.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +29,7 @@ constexpr long kInterpolantWarmupSteps = 3;
   throw std::invalid_argument(message.str());
 }
 
-std::span<const double> view(N_Vector v) {
+std::span<const double> view_of(N_Vector v) {
   return {N_VGetArrayPointer(v), static_cast<std::size_t>(N_VGetLength(v))};
 }
 
@@ -125,6 +128,9 @@ ArkodeBase::ArkodeBase(std::string name, const IntegratorSettings& settings, Ode
     SUNContext_Free(&context_);
     throw std::runtime_error("integrator '" + name_ + "': N_VMake_Serial failed");
   }
+  // Before any stepper clones the state vector, so that every vector ARKODE makes has them.
+  install_fast_vector_ops(y_);
+  install_fast_vector_ops(dense_);
 }
 
 ArkodeBase::~ArkodeBase() {
@@ -365,7 +371,7 @@ IntegratorStats ArkodeBase::stats() const {
 }
 
 int ArkodeBase::evaluate(Terms terms, double t, N_Vector y, N_Vector ydot) {
-  const auto state = view(y);
+  const auto state = view_of(y);
   const auto rate = view_mutable(ydot);
   try {
     switch (terms) {
@@ -413,6 +419,36 @@ int ArkodeBase::evaluate(Terms terms, double t, N_Vector y, N_Vector ydot) {
       rhs_failure_ = message.str();
       return 1;
     }
+  }
+  return 0;
+}
+
+int ArkodeBase::evaluate_jacobian(double t, N_Vector y, SUNMatrix jacobian, bool all_terms) {
+  SUNMatZero(jacobian);
+  JacobianMatrix view(SM_DATA_B(jacobian), static_cast<std::size_t>(SM_COLUMNS_B(jacobian)),
+                      static_cast<std::size_t>(SM_LDIM_B(jacobian)),
+                      static_cast<std::size_t>(SM_SUBAND_B(jacobian)),
+                      static_cast<std::size_t>(SM_LBAND_B(jacobian)),
+                      static_cast<std::size_t>(SM_UBAND_B(jacobian)));
+  try {
+    system_.jacobian(t, view_of(y), all_terms, view);
+  } catch (...) {
+    rhs_exception_ = std::current_exception();
+    return -1;
+  }
+  const sunindextype n = SUNBandMatrix_Columns(jacobian);
+  for (sunindextype j = 0; j < n; ++j) {
+    const double* column = SUNBandMatrix_Column(jacobian, j);
+    const sunindextype first =
+        std::max<sunindextype>(0, j - SUNBandMatrix_UpperBandwidth(jacobian));
+    const sunindextype last =
+        std::min<sunindextype>(n - 1, j + SUNBandMatrix_LowerBandwidth(jacobian));
+    for (sunindextype i = first; i <= last; ++i)
+      if (!std::isfinite(column[i - j])) {
+        rhs_failure_ = "the Jacobian has a non-finite entry (" + std::to_string(i) + ", " +
+                       std::to_string(j) + ") at t = " + std::to_string(t);
+        return 1;
+      }
   }
   return 0;
 }

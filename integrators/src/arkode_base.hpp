@@ -15,6 +15,7 @@
 
 #include <arkode/arkode.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nvector.h>
 
 #include <exception>
@@ -93,6 +94,9 @@ class ArkodeBase : public Integrator {
   /// Frees what the derived stepper attached besides its memory (linear-solver objects).
   /// A derived class with such objects calls free_stepper() in its destructor.
   virtual void free_solvers() {}
+  /// Fills the band matrix `jacobian` (zeroed here) from system_.jacobian; a throwing callback
+  /// or an entry outside the band gives -1 (the failure message names it), a non-finite entry 1.
+  int evaluate_jacobian(double t, N_Vector y, SUNMatrix jacobian, bool all_terms);
   /// Counters of the current stepper memory since its creation (the rhs counts are ours).
   virtual IntegratorStats stepper_stats() const;
 

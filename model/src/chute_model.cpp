@@ -188,6 +188,9 @@ integrators::OdeSystem ChuteModel::ode_system() {
   // A single column is a 1D grid of stride_ unknowns per cell: the integrator solves its
   // Newton systems block-tridiagonally when the band allows it (integrator.hpp).
   if (scene_.geometry.cells_x == 1) system.block_size = s;
+  if (jacobian_name() == "exact")
+    system.jacobian = [this](double, std::span<const double> y, bool all_terms,
+                             integrators::JacobianMatrix& out) { jacobian(y, all_terms, out); };
   return system;
 }
 

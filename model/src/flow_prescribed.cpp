@@ -13,6 +13,7 @@ class PrescribedFlow final : public FlowModel {
         depth_(setup.scene.geometry.depth) {}
 
   const FlowModelInfo& info() const override { return prescribed_flow_info(); }
+  bool differentiable() const override { return true; }  // the shear rate is a constant
 
   void update(std::span<const double>, std::span<const double>, std::span<double> shear_rate,
               std::span<double> velocity) override {

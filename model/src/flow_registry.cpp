@@ -31,6 +31,17 @@ const Entry& entry(const std::string& name) {
 void FlowModel::add_rhs(std::span<const double>, std::span<const double>, std::span<double>) const {
 }
 
+FieldGradient FlowModel::face_shear_rate_gradient(std::span<const double>, int) const {
+  return {};
+}
+
+FieldGradient FlowModel::cell_shear_rate_gradient(std::span<const double>, int) const {
+  return {};
+}
+
+void FlowModel::add_jacobian(std::span<const double>, std::span<const double>,
+                             FlowJacobianSink&) const {}
+
 std::unique_ptr<FlowModel> make_flow_model(const FlowSetup& setup) {
   const Entry& model = entry(setup.scene.flow.type);
   if (model.make == nullptr)

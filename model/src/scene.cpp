@@ -75,6 +75,8 @@ void read_column_scene(const SceneTable& root, const SceneTable& flow, Scene& sc
         numerics->quantity_or("fixed_step", 0.0, Quantity::time, Range::non_negative());
     scene.numerics.max_step =
         numerics->quantity_or("max_step", 0.0, Quantity::time, Range::non_negative());
+    scene.numerics.jacobian =
+        numerics->choice_or("jacobian", "exact", {"exact", "difference_quotient"});
   }
 
   SceneTable output = read_output_times(root, scene.output);

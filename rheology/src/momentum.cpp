@@ -170,6 +170,61 @@ ColumnStatus MomentumOperator::jacobian(std::span<const double> y, std::size_t s
   return {};
 }
 
+double MomentumOperator::stress_diameter_derivative_at_face(double shear_rate, int face,
+                                                            double d) const {
+  const double pressure_scale = face_pressure_scale_[face];
+  const double I = d * std::abs(shear_rate) / pressure_scale;
+  // tau = mu(I) p s(g): d tau / d d = p mu'(I) (|g| / sqrt(p/rho*)) s(g).
+  return face_pressure_[face] * friction_derivative(I, parameters_) *
+         (std::abs(shear_rate) / pressure_scale) * shear_rate /
+         std::sqrt(shear_rate * shear_rate + gamma_r_ * gamma_r_);
+}
+
+ColumnStatus MomentumOperator::diameter_jacobian(std::span<const double> y, std::size_t stride,
+                                                 std::size_t offset,
+                                                 std::span<const double> mean_diameter,
+                                                 std::span<double> below, std::span<double> centre,
+                                                 std::span<double> above) const {
+  const ColumnStatus status =
+      check_state(y, stride, offset, mean_diameter, true, "diameter_jacobian");
+  const std::size_t nz = static_cast<std::size_t>(column_.nz);
+  check_span("diameter_jacobian", "below", below.size(), nz, true);
+  check_span("diameter_jacobian", "centre", centre.size(), nz, true);
+  check_span("diameter_jacobian", "above", above.size(), nz, true);
+  if (!status.ok()) return status;
+  // du_j/dt = (tau_{j+1} - tau_j) / (nu rho* dz) + g sin(theta); face f >= 1 has the diameter
+  // (d_{f-1} + d_f) / 2, the base face d_0, and the top face carries no stress.
+  const auto slope = [&](int face) {
+    if (face >= column_.nz) return 0.0;
+    return stress_diameter_derivative_at_face(face_shear_rate(y, stride, offset, face), face,
+                                              face_diameter(mean_diameter, face));
+  };
+  double slope_below = slope(0);
+  for (int j = 0; j < column_.nz; ++j) {
+    const double slope_above = slope(j + 1);
+    below[j] = j > 0 ? -0.5 * slope_below * inverse_mass_per_area_ : 0.0;
+    centre[j] = (0.5 * slope_above - (j == 0 ? 1.0 : 0.5) * slope_below) * inverse_mass_per_area_;
+    above[j] = 0.5 * slope_above * inverse_mass_per_area_;
+    slope_below = slope_above;
+  }
+  return {};
+}
+
+void MomentumOperator::face_shear_rate_derivative(std::span<const double> y, std::size_t stride,
+                                                  std::size_t offset, int face, double& below,
+                                                  double& above) const {
+  below = above = 0.0;
+  if (face >= column_.nz) return;  // the stress-free surface: zero shear rate
+  const double rate = face_shear_rate(y, stride, offset, face);
+  const double sign = rate > 0.0 ? 1.0 : (rate < 0.0 ? -1.0 : 0.0);
+  if (face == 0) {
+    above = sign / base_distance_;
+    return;
+  }
+  above = sign / dz_;
+  below = -sign / dz_;
+}
+
 ColumnStatus MomentumOperator::shear_rate_cells(std::span<const double> y, std::size_t stride,
                                                 std::size_t offset,
                                                 std::span<double> shear_rate) const {

@@ -233,6 +233,10 @@ TEST_P(EveryDiffusivity, IsNonNegativeAndFiniteOnRandomStates) {
       if (closure->identically_zero()) {
         EXPECT_EQ(d, 0.0) << GetParam();
       }
+      if (closure->independent_of_state()) {
+        LocalState other = RandomState(rng, 1 + trial % 6).state;
+        EXPECT_EQ(closure->compute(other), d) << GetParam() << " depends on the state";
+      }
       if (!closure->depends_on_shear_rate()) {
         LocalState sheared = random.state;
         sheared.shear_rate *= 3.0;

@@ -10,6 +10,13 @@ namespace polyseg::transport {
 
 void TransportOperator::compute_cell_diffusivity(std::span<const double> y,
                                                  const FlowFields& flow) const {
+  if (diffusivity_->independent_of_state()) {
+    const double d = closure_diffusivity(
+        y.data() + layout_.offset_phi, workspace_.blended_node.data(),
+        detail::cell_value(flow.shear_rate, 0), detail::cell_value(flow.pressure, 0));
+    std::fill(workspace_.diffusivity.begin(), workspace_.diffusivity.end(), d);
+    return;
+  }
   for (std::size_t c = 0; c < grid_.cells(); ++c)
     workspace_.diffusivity[c] = closure_diffusivity(
         y.data() + c * layout_.cell_stride + layout_.offset_phi,

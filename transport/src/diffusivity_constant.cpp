@@ -17,6 +17,7 @@ class ConstantDiffusivity final : public DifferentiableDiffusivity<ConstantDiffu
   }
   bool identically_zero() const override { return value_ == 0.0; }
   bool depends_on_shear_rate() const override { return false; }
+  bool independent_of_state() const override { return true; }
 
  private:
   double value_;

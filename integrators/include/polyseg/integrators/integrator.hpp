@@ -6,16 +6,16 @@
 //    (`implicit_part`); either may be empty (treated as zero). Each Rhs OVERWRITES ydot (it
 //    arrives with unspecified content). A Rhs may throw: the integrator stops and rethrows
 //    the message inside an IntegrationError.
-//  - The Jacobian of the implicitly treated terms is approximated by difference quotients in
-//    band form: `lower_bandwidth`/`upper_bandwidth` bound d f_I/dy. Methods that treat ALL
-//    terms implicitly ("implicit", "implicit-euler") use `full_lower_bandwidth` /
-//    `full_upper_bandwidth` for d(f_E + f_I)/dy (-1: same as the f_I band). A band narrower
-//    than the true coupling gives an approximate Newton matrix: still the right answer when
-//    the iteration converges, just more iterations. `block_size` selects a block-tridiagonal
-//    Newton solve (and difference quotients coloured by three blocks) when the band the method
-//    uses fits in the neighbour blocks. Newton is line-searched (a saturating stiff term, as
-//    the regularised mu(I) stress, makes the full step overshoot); the adaptive implicit
-//    methods form a new Jacobian every step.
+//  - The Jacobian of the implicitly treated terms is the system's own (OdeSystem::jacobian,
+//    e.g. exact) when it gives one, else approximated by difference quotients in band form:
+//    `lower_bandwidth`/`upper_bandwidth` bound d f_I/dy. Methods that treat ALL terms implicitly
+//    ("implicit", "implicit-euler") use `full_lower_bandwidth` / `full_upper_bandwidth` for d(f_E +
+//    f_I)/dy (-1: same as the f_I band). A band narrower than the true coupling gives an
+//    approximate Newton matrix: still the right answer when the iteration converges, just more
+//    iterations. `block_size` selects a block-tridiagonal Newton solve (and difference quotients
+//    coloured by three blocks) when the band the method uses fits in the neighbour blocks. Newton
+//    is line-searched (a saturating stiff term, as the regularised mu(I) stress, makes the full
+//    step overshoot); the adaptive implicit methods form a new Jacobian every step.
 //  - Methods are selected by name (integrator_names()); unknown names and inconsistent
 //    settings throw std::invalid_argument naming the setting, the value and what is allowed.
 //  - advance() integrates to t_out exactly (the last step is shortened to land on it) and
@@ -39,6 +39,38 @@ namespace polyseg::integrators {
 
 using Rhs = std::function<void(double t, std::span<const double> y, std::span<double> ydot)>;
 
+/// The banded Jacobian an OdeSystem::jacobian fills: all zero on entry; add() sums into entry
+/// (row, column), which must lie within the band the method uses (else std::out_of_range).
+/// A view of the integrator's column-major band storage (`stride` values a column, the
+/// diagonal at offset `diagonal` of each column).
+class JacobianMatrix {
+ public:
+  JacobianMatrix(double* data, std::size_t size, std::size_t stride, std::size_t diagonal,
+                 std::size_t lower, std::size_t upper)
+      : data_(data),
+        size_(size),
+        stride_(stride),
+        diagonal_(diagonal),
+        lower_(lower),
+        upper_(upper) {}
+  void add(std::size_t row, std::size_t column, double value) {
+    if (row >= size_ || column >= size_ || row > column + lower_ || column > row + upper_)
+      throw std::out_of_range("Jacobian entry (" + std::to_string(row) + ", " +
+                              std::to_string(column) + ") lies outside the band (lower " +
+                              std::to_string(lower_) + ", upper " + std::to_string(upper_) +
+                              ") of a system of size " + std::to_string(size_));
+    data_[column * stride_ + diagonal_ + row - column] += value;
+  }
+
+ private:
+  double* data_;
+  std::size_t size_, stride_, diagonal_, lower_, upper_;
+};
+
+/// J = d(f_E + f_I)/dy when all_terms (methods treating every term implicitly), else d f_I/dy.
+using JacobianFn = std::function<void(double t, std::span<const double> y, bool all_terms,
+                                      JacobianMatrix& jacobian)>;
+
 struct OdeSystem {
   std::size_t size = 0;
   Rhs explicit_part;  ///< non-stiff terms f_E (may be empty)
@@ -47,6 +79,9 @@ struct OdeSystem {
   /// inputs computed from the state): the methods treating all terms implicitly then call it
   /// instead of the two parts. Must equal their sum.
   Rhs combined_part;
+  /// Optional Jacobian of the implicitly treated terms, replacing the difference quotients
+  /// (the bands below still size the Newton matrix and select the block solve).
+  JacobianFn jacobian;
   int lower_bandwidth = 0;  ///< band of d f_I / dy
   int upper_bandwidth = 0;
   int full_lower_bandwidth = -1;  ///< band of d (f_E + f_I) / dy; -1 = lower_bandwidth

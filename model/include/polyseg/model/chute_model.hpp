@@ -12,6 +12,7 @@
 // (the viscous momentum term of the transient flow).
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "polyseg/integrators/integrator.hpp"
@@ -46,7 +47,18 @@ class ChuteModel {
   double smallest_size() const { return size_min_; }
   double largest_size() const { return size_max_; }
 
+  /// The ODE system; with numerics.jacobian = "exact" and an exact Jacobian available
+  /// (exact_jacobian_unavailable() empty) it carries jacobian().
   integrators::OdeSystem ode_system();
+  /// The exact Jacobian (chute_jacobian.cpp): d(f_E + f_I)/dy when all_terms, else d f_I/dy:
+  /// the transport operator's (advection only when all_terms), the flow model's own rows, and
+  /// their coupling through the shear rates (d gamma_dot / du) and M1/M0 (d d / d(phi, sigma)).
+  void jacobian(std::span<const double> y, bool all_terms, integrators::JacobianMatrix& out) const;
+  /// Why this scene has no exact Jacobian (a grid with x cells, more than 4 nodes, a flow model
+  /// without derivatives); empty when it has one.
+  std::string exact_jacobian_unavailable() const;
+  /// "exact" or "difference quotients", as ode_system() builds it.
+  std::string jacobian_name() const;
   /// The scene's integrator settings. numerics.absolute_tolerance applies to the weights;
   /// the weighted nodes get it times the largest initial size [m] and the velocity times
   /// 1 m/s, so that every component is controlled in its own unit.

@@ -47,6 +47,24 @@ struct FlowSetup {
   std::size_t velocity_offset = 0;  ///< index of the model's first unknown within a cell
 };
 
+/// The derivative of one flow-field value with respect to the state: d value / d y[index[i]]
+/// = value[i] for i < count.
+struct FieldGradient {
+  int count = 0;
+  std::size_t index[3] = {0, 0, 0};
+  double value[3] = {0, 0, 0};
+};
+
+/// Where FlowModel::add_jacobian writes the derivatives of its own rows.
+class FlowJacobianSink {
+ public:
+  virtual ~FlowJacobianSink() = default;
+  /// d ydot[row] / d y[column].
+  virtual void state(std::size_t row, std::size_t column, double value) = 0;
+  /// d ydot[row] / d (M1/M0 of cell).
+  virtual void mean_diameter(std::size_t row, std::size_t cell, double value) = 0;
+};
+
 class FlowModel {
  public:
   virtual ~FlowModel() = default;
@@ -59,6 +77,17 @@ class FlowModel {
   /// ydot += the model's own equations (the momentum equation of "transient").
   virtual void add_rhs(std::span<const double> y, std::span<const double> mean_diameter,
                        std::span<double> ydot) const;
+
+  /// Exact derivatives (ChuteModel::jacobian): a model that gives them returns true and
+  /// overrides the three below; the chute model falls back to difference quotients for the
+  /// others and says so in the run summary.
+  virtual bool differentiable() const { return false; }
+  /// d (face_shear_rates()[face]) / dy and d (cell shear rate) / dy at state y (the last update).
+  virtual FieldGradient face_shear_rate_gradient(std::span<const double> y, int face) const;
+  virtual FieldGradient cell_shear_rate_gradient(std::span<const double> y, int cell) const;
+  /// Adds the derivatives of add_rhs() (its own rows) to `sink`.
+  virtual void add_jacobian(std::span<const double> y, std::span<const double> mean_diameter,
+                            FlowJacobianSink& sink) const;
 };
 
 /// Throws SceneError naming the scene key for an unknown name (listing the valid ones) or a

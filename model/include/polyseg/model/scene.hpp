@@ -79,6 +79,9 @@ struct NumericsSpec {
   double absolute_tolerance = 1e-9;
   double fixed_step = 0.0;
   double max_step = 0.0;
+  /// "exact" (ChuteModel::jacobian, where the model has one) or "difference_quotient" (the
+  /// integrator's coloured quotients, the previous path, kept for comparison).
+  std::string jacobian = "exact";
 };
 
 struct LayerSpec {

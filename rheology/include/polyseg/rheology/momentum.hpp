@@ -25,8 +25,8 @@
 // where the Navier condition u_b = l (u_0 - u_b)/(dz/2) gives u_b = u_0 l/(dz/2 + l) and the
 // base shear rate u_0 / (dz/2 + l) (no slip: u_b = 0); the top face carries tau = 0. In
 // steady state the base stress is lithostatic, so the base shear rate is Bagnold's and the
-// slip adds l gamma_dot(0) to every velocity, as in fully_developed.hpp. The face pressure is the exact
-// lithostatic value; the face diameter is the arithmetic mean of the two neighbouring cells
+// slip adds l gamma_dot(0) to every velocity, as in fully_developed.hpp. The face pressure is the
+// exact lithostatic value; the face diameter is the arithmetic mean of the two neighbouring cells
 // (the cell's own at the base). du_j/dt = (tau_{j+1/2} - tau_{j-1/2}) / (nu rho* dz) + g
 // sin(theta). The source and the stress telescope exactly, so the discrete steady stress at
 // every face equals the exact lithostatic stress.
@@ -70,6 +70,21 @@ class MomentumOperator {
                                       std::size_t offset, std::span<const double> mean_diameter,
                                       std::span<double> lower, std::span<double> diagonal,
                                       std::span<double> upper) const;
+
+  /// The dependence through the mean diameter (Eq. 2.50 enters I, Eq. 5.28):
+  /// below[j] = d(du_j/dt)/d d_{j-1}, centre[j] = d(du_j/dt)/d d_j, above[j] = d(du_j/dt)/d
+  /// d_{j+1} [1/s^2 per m] with the face diameters of add_rhs (the mean of the two cells', the
+  /// cell's own at the base). Each span has size nz; they are overwritten.
+  [[nodiscard]] ColumnStatus diameter_jacobian(std::span<const double> y, std::size_t stride,
+                                               std::size_t offset,
+                                               std::span<const double> mean_diameter,
+                                               std::span<double> below, std::span<double> centre,
+                                               std::span<double> above) const;
+
+  /// d |gamma_dot| at face `face` (shear_rate_faces) / d u of the cells below and above it:
+  /// below for u_{face-1} (0 at the base), above for u_face (0 at the surface).
+  void face_shear_rate_derivative(std::span<const double> y, std::size_t stride, std::size_t offset,
+                                  int face, double& below, double& above) const;
 
   /// Cell-centred |gamma_dot| [1/s] for the segregation closures: the mean of the magnitudes
   /// at the cell's two faces, counting the stress-free top face as zero shear (the mirror
@@ -117,12 +132,14 @@ class MomentumOperator {
   double stress_slope(double shear_rate, double pressure, double pressure_scale, double d) const;
   double stress_at_face(double shear_rate, int face, double d) const;
   double stress_derivative_at_face(double shear_rate, int face, double d) const;
+  /// d tau / d d at a face (the diameter enters I = d |gamma_dot| / sqrt(p / rho*)).
+  double stress_diameter_derivative_at_face(double shear_rate, int face, double d) const;
 
   ChuteColumn column_;
   MuIParameters parameters_;
   double gamma_r_;
   double dz_;
-  double base_distance_;  ///< dz/2 + l: u_0 over it is the base shear rate
+  double base_distance_;          ///< dz/2 + l: u_0 over it is the base shear rate
   double inverse_mass_per_area_;  ///< 1 / (nu rho* dz)
   double gravity_along_slope_;    ///< g sin(theta)
   double sqrt_rho_star_;

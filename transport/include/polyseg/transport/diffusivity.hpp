@@ -32,6 +32,9 @@ class Diffusivity {
   /// bands from the stencil needs it (a cell shear rate reaches the neighbours' velocities);
   /// the safe default is true.
   virtual bool depends_on_shear_rate() const { return true; }
+  /// True when D reads nothing of LocalState (a constant): the operator then evaluates it once
+  /// per call instead of once per cell.
+  virtual bool independent_of_state() const { return false; }
 };
 
 /// Throws std::invalid_argument for an unknown name (listing the valid ones), missing or
