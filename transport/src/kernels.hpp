@@ -138,7 +138,7 @@ S TransportOperator::closure_diffusivity(const S* phi, const S* xi, const S& she
   const double d = diffusivity_->compute(state);
   S result = std::isfinite(d) && d > 0.0 ? d : 0.0;
   if constexpr (detail::is_dual<S>) {
-    if (!(result > 0.0)) return result;
+    if (!(result > 0.0) || diffusivity_->independent_of_state()) return result;
     double gradient[kMaxLocalInputs];
     diffusivity_->derivatives(state, gradient);
     for (int b = 0; b < n; ++b) {
