@@ -57,6 +57,8 @@ class ChainedSink final : public transport::JacobianSink, public FlowJacobianSin
   void add_gradient(std::size_t row, const FieldGradient& gradient, double value) {
     for (int i = 0; i < gradient.count; ++i)
       out_.add(row, gradient.index[i], value * gradient.value[i]);
+    if (gradient.diameter_value != 0.0)
+      mean_diameter(row, gradient.diameter_cell, value * gradient.diameter_value);
   }
 
   integrators::JacobianMatrix& out_;

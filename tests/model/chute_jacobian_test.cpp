@@ -109,6 +109,11 @@ TEST(ChuteJacobian, NodesSchemesAndClosuresMatchDifferenceQuotients) {
   expect_exact_jacobian(small("periodic_chute.toml", {"psd.nodes=4"}), 0.6, true);
   // The DEM-selected closures: percolation segregation, shear-rate diffusivity.
   expect_exact_jacobian(small("dem/selection/fitted_scene.toml"), 0.6, true);
+  // The fully developed flow: the shear rate follows the local M1/M0 (Eq. 2.23).
+  expect_exact_jacobian(small("dem/selection/fitted_scene.toml", {"flow.type=\"fully_developed\""}),
+                        0.6, true);
+  expect_exact_jacobian(small("periodic_chute.toml", {"flow.type=\"fully_developed\""}), 0.6,
+                        false);
 }
 
 TEST(ChuteJacobian, SaysWhyAScenesHasNone) {

@@ -48,11 +48,13 @@ struct FlowSetup {
 };
 
 /// The derivative of one flow-field value with respect to the state: d value / d y[index[i]]
-/// = value[i] for i < count.
+/// = value[i] for i < count, plus d value / d (M1/M0 of cell diameter_cell) = diameter_value.
 struct FieldGradient {
   int count = 0;
   std::size_t index[3] = {0, 0, 0};
   double value[3] = {0, 0, 0};
+  std::size_t diameter_cell = 0;
+  double diameter_value = 0.0;
 };
 
 /// Where FlowModel::add_jacobian writes the derivatives of its own rows.
