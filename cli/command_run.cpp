@@ -124,6 +124,7 @@ void run_run(const RunCommandOptions& options) {
       s.steps, s.counters.integrator.explicit_rhs_evals, s.counters.integrator.implicit_rhs_evals,
       s.counters.integrator.jacobian_evals, s.counters.integrator.error_test_failures,
       s.counters.integrator.convergence_failures);
+  std::printf("jacobian           %s\n", s.jacobian.c_str());
   std::printf(
       "conservation       total M0 drift %.3e, M1 drift %.3e (relative); M2 %.3e, M3 %.3e\n",
       s.m0_relative_drift, s.m1_relative_drift, s.m2_relative_drift, s.m3_relative_drift);

@@ -236,6 +236,7 @@ void write_summary(const RunSummary& summary, const fs::path& file, const std::s
   out["end_time"] = summary.end_time;
   out["wall_seconds"] = summary.wall_seconds;
   out["steps"] = summary.steps;
+  out["jacobian"] = summary.jacobian;
   out["rhs_explicit"] = summary.counters.integrator.explicit_rhs_evals;
   out["rhs_implicit"] = summary.counters.integrator.implicit_rhs_evals;
   out["jacobian_evals"] = summary.counters.integrator.jacobian_evals;
@@ -281,6 +282,9 @@ RunSummary run_scene(const RunOptions& options) {
   std::vector<double> y = model.initial_state();
   RunSummary summary;
   summary.scene = scene.name;
+  summary.jacobian = model.jacobian_name();
+  if (scene.numerics.jacobian == "exact" && summary.jacobian != "exact")
+    summary.jacobian += " (" + model.exact_jacobian_unavailable() + ")";
   // A many-node inversion of the initial PSD can leave the size range by its error (n = 8:
   // nodes ~1 % off, docs/stability.md): the start is clipped like any output and reported.
   const transport::ClipReport initial = model.clip(y);

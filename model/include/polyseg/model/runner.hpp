@@ -30,6 +30,9 @@ struct RunSummary {
   double start_time = 0.0, end_time = 0.0;
   double wall_seconds = 0.0;
   long steps = 0;
+  /// The Newton matrix's Jacobian: "exact", or "difference quotients" with the reason when the
+  /// scene asked for an exact one it has not (ChuteModel::exact_jacobian_unavailable).
+  std::string jacobian;
   /// The counters a restart continues (integrator statistics, clips at round-off, source
   /// cells, extremes): over the whole run, also when it was restarted.
   RunCounters counters;
