@@ -27,16 +27,16 @@ void run_study_command(const StudyCommandOptions& options) {
   std::string name = model::load_scene(options.scene, sweep.base).name;
   fs::path out = options.out.empty() ? fs::path("results/study") / name : fs::path(options.out);
   fs::create_directories(out);
-  std::printf("%-34s %-8s %9s %8s %11s %11s\n", "family", "value", "wall [s]", "steps",
-              "err d disc", "err d psd");
+  std::printf("%-34s %-8s %9s %9s %8s %11s %11s\n", "family", "value", "wall [s]", "CPU [s]",
+              "steps", "err d disc", "err d psd");
   auto show = [](const study::StudyRow& row) {
     if (!row.completed) {
       std::printf("%-34s %-8s failed: %s\n", row.family.c_str(), row.value.c_str(),
                   row.failure.substr(0, 160).c_str());
     } else {
-      std::printf("%-34s %-8s %9.3f %8ld %11.3e %11.3e\n", row.family.c_str(), row.value.c_str(),
-                  row.wall_seconds, row.steps, row.discretisation.mean_diameter,
-                  row.psd.mean_diameter);
+      std::printf("%-34s %-8s %9.3f %9.3f %8ld %11.3e %11.3e\n", row.family.c_str(),
+                  row.value.c_str(), row.wall_seconds, row.cpu_seconds, row.steps,
+                  row.discretisation.mean_diameter, row.psd.mean_diameter);
     }
     std::fflush(stdout);
   };

@@ -1,6 +1,7 @@
 // Running a work-precision sweep and writing its table (contract in study.hpp).
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 
@@ -37,11 +38,13 @@ std::string slug(const std::string& text) {
 
 struct RunCost {
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;
   long steps = 0;
 };
 
 /// A column scene through run_scene, a 2D flow scene through run_flow2d_scene (both write the
-/// layers.csv the errors are read from).
+/// layers.csv the errors are read from). CPU time is the process's over the call (the runs are
+/// single-threaded): on a shared machine it is the robust measure, the wall time is not.
 RunCost run_quietly(const fs::path& scene, const std::vector<std::string>& overrides,
                     const fs::path& directory) {
   model::RunOptions options;
@@ -50,12 +53,16 @@ RunCost run_quietly(const fs::path& scene, const std::vector<std::string>& overr
   options.output_directory = directory;
   options.progress = false;
   options.write_profiles = false;
+  const std::clock_t cpu_start = std::clock();
+  const auto cpu = [cpu_start] {
+    return static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  };
   if (model::load_scene(scene, overrides).flow2d) {
     const model::Flow2dRunSummary summary = model::run_flow2d_scene(options);
-    return {summary.wall_seconds, static_cast<long>(summary.diagnostics.steps)};
+    return {summary.wall_seconds, cpu(), static_cast<long>(summary.diagnostics.steps)};
   }
   const model::RunSummary summary = model::run_scene(options);
-  return {summary.wall_seconds, summary.steps};
+  return {summary.wall_seconds, cpu(), summary.steps};
 }
 
 /// "value" or "value;section.key=v;...": the varied value, then further overrides that go
@@ -128,6 +135,7 @@ std::vector<StudyRow> run_study(const fs::path& scene, const StudySweep& sweep,
         const RunCost summary = run_quietly(scene, overrides, directory);
         row.completed = true;
         row.wall_seconds = summary.wall_seconds;
+        row.cpu_seconds = summary.cpu_seconds;
         row.steps = summary.steps;
       } catch (const std::exception& error) {
         row.failure = error.what();
@@ -164,16 +172,17 @@ void write_study_csv(const fs::path& file, const std::string& scene_name,
   std::ofstream out(file);
   if (!out) throw std::runtime_error(file.string() + ": cannot write the study table");
   out << "scene,family,value,nodes,cells_z,scheme,integrator,relative_tolerance,fixed_step,"
-         "completed,wall_seconds,steps,error_disc_d,error_disc_moments,error_psd_d,"
+         "completed,wall_seconds,cpu_seconds,steps,error_disc_d,error_disc_moments,error_psd_d,"
          "error_psd_moments,settings,failure\n";
   for (const StudyRow& r : rows) {
     out << scene_name << "," << detail::csv_quoted(r.family) << "," << detail::csv_quoted(r.value)
         << "," << r.nodes << "," << r.cells_z << "," << r.scheme << "," << r.integrator << ","
         << number(r.relative_tolerance) << "," << number(r.fixed_step) << ","
-        << (r.completed ? 1 : 0) << "," << number(r.wall_seconds) << "," << r.steps << ","
-        << number(r.discretisation.mean_diameter) << "," << number(r.discretisation.moments) << ","
-        << number(r.psd.mean_diameter) << "," << number(r.psd.moments) << ","
-        << detail::csv_quoted(r.settings) << "," << detail::csv_quoted(r.failure) << "\n";
+        << (r.completed ? 1 : 0) << "," << number(r.wall_seconds) << "," << number(r.cpu_seconds)
+        << "," << r.steps << "," << number(r.discretisation.mean_diameter) << ","
+        << number(r.discretisation.moments) << "," << number(r.psd.mean_diameter) << ","
+        << number(r.psd.moments) << "," << detail::csv_quoted(r.settings) << ","
+        << detail::csv_quoted(r.failure) << "\n";
   }
 }
 

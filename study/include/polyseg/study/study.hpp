@@ -74,6 +74,7 @@ struct StudyRow {
   bool completed = false;
   std::string failure;
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;  ///< of the study's process over the run (single-threaded)
   long steps = 0;
   LayerErrors discretisation;  ///< against the same model on the reference settings
   LayerErrors psd;             ///< against the 10-class transport on the reference settings
