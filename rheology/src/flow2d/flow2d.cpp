@@ -235,9 +235,12 @@ void Flow2d::carry_phase_scalars(const std::vector<double>& inlet_concentrations
   const Grid& g = parameters_.grid;
   phase_fields_.assign(inlet_concentrations.size(), Field(g.nx, g.nz));
   scalar_inflow_.assign(inlet_concentrations.size(), 0.0);
+  scalar_boundary_.assign(inlet_concentrations.size(),
+                          std::vector<double>(2 * static_cast<std::size_t>(g.nx + g.nz), 0.0));
   scalars_.clear();
   for (std::size_t k = 0; k < inlet_concentrations.size(); ++k)
-    scalars_.push_back({&phase_fields_[k], inlet_concentrations[k], &scalar_inflow_[k]});
+    scalars_.push_back(
+        {&phase_fields_[k], inlet_concentrations[k], &scalar_inflow_[k], scalar_boundary_[k]});
   phase_scalars_changed();
 }
 

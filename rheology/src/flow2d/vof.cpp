@@ -130,8 +130,21 @@ void VofAdvection::carry(bool along_x, double dt, const Field& v, const Field& a
       scalar_flux_(i, j) = flux_(i, j) * concentration(di, dj);
     }
   }
+  const double cell = g.dx() * g.dz();
+  if (!scalar.boundary.empty()) {
+    if (along_x) {
+      for (int j = 0; j < g.nz; ++j) {
+        scalar.boundary[j] = scalar_flux_(0, j) * cell;
+        scalar.boundary[g.nz + j] = -scalar_flux_(g.nx, j) * cell;
+      }
+    } else {
+      for (int i = 0; i < g.nx; ++i) {
+        scalar.boundary[2 * g.nz + i] = scalar_flux_(i, 0) * cell;
+        scalar.boundary[2 * g.nz + g.nx + i] = -scalar_flux_(i, g.nz) * cell;
+      }
+    }
+  }
   if (scalar.inflow != nullptr) {
-    const double cell = g.dx() * g.dz();
     if (along_x) {
       for (int j = 0; j < g.nz; ++j)
         *scalar.inflow += (scalar_flux_(0, j) - scalar_flux_(g.nx, j)) * cell;

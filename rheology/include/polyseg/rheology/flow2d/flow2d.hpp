@@ -89,6 +89,11 @@ class Flow2d {
   [[nodiscard]] double phase_scalar_inflow(int k) const {
     return scalar_inflow_[static_cast<std::size_t>(k)];
   }
+  /// What of phase scalar k entered through each boundary face in the last step (vof.hpp,
+  /// PhaseScalar::boundary: faces left, right, bottom, top; zero before the first step).
+  [[nodiscard]] std::span<const double> phase_scalar_boundary_flux(int k) const {
+    return scalar_boundary_[static_cast<std::size_t>(k)];
+  }
 
   /// One step of min(dt_max, CFL limit, limit) [s]; returns the step taken. Throws
   /// std::runtime_error if the viscous solve fails (a non-finite state).
@@ -146,6 +151,7 @@ class Flow2d {
   std::vector<Field> phase_fields_;
   std::vector<PhaseScalar> scalars_;
   std::vector<double> scalar_inflow_;
+  std::vector<std::vector<double>> scalar_boundary_;
 };
 
 }  // namespace polyseg::rheology::flow2d

@@ -31,6 +31,12 @@ struct PhaseScalar {
   Field* field = nullptr;            ///< s = alpha psi per cell, ghosts filled on exit
   double inlet_concentration = 0.0;  ///< psi of the inflow at an inlet
   double* inflow = nullptr;  ///< += what entered through the boundaries [per unit width, m^2]
+  /// When not empty (size 2 nz + 2 nx): what entered through each boundary face in the last
+  /// step [m^2 per unit width, negative: left], faces left (j = 0..nz-1), right, bottom
+  /// (i = 0..nx-1), top. Each face's value is F psi_donor, so the ratio of two scalars' values
+  /// at a face is the ratio of their donor concentrations: the PSD's M_k fluxes (k >= 2,
+  /// nonlinear in the scalars) follow from the weights' and weighted nodes' faces.
+  std::span<double> boundary = {};
 };
 
 class VofAdvection {
