@@ -1,6 +1,8 @@
 // polyseg run: integrate a chute scene and write its outputs.
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "commands.hpp"
 #include "polyseg/integrators/integrator.hpp"
@@ -87,12 +89,28 @@ void print_flow2d_summary(const model::Flow2dRunSummary& s, const std::string& o
       "max |div u| %.1e 1/s\n",
       s.initial_solid_volume, d.solid_volume, d.solid_inflow, d.solid_clipped,
       s.volume_budget_error, d.divergence_max);
-  if (s.psd_seconds > 0.0)
+  if (s.psd_seconds > 0.0) {
     std::printf(
         "PSD transport      %.3f s (besides the flow's stages); %ld values clipped; max |M0/alpha "
-        "- 1| in full cells %.2e; budgets of total M0 %.1e, M1 %.1e (relative)\n",
-        s.psd_seconds, s.psd_clipped_values, s.psd_max_m0_deviation, s.psd_m0_budget_error,
-        s.psd_m1_budget_error);
+        "- 1| in full cells %.2e\n",
+        s.psd_seconds, s.psd_clipped_values, s.psd_max_m0_deviation);
+    std::printf("PSD budgets        (now - start - in + out) / (start + in):");
+    for (const model::MomentBudget& b : s.psd_moment_budgets)
+      std::printf(" M%d %.1e", b.k, b.relative());
+    std::printf("\n");
+    if (s.segregation_contrast) {
+      auto length = [](const std::optional<double>& x) {
+        char text[32] = "none";
+        if (x) std::snprintf(text, sizeof text, "%.4g m", *x);
+        return std::string(text);
+      };
+      std::printf(
+          "segregation        contrast d_top - d_bottom %.4g mm at x = %.4g m; reaches 90 %% of "
+          "it from x = %s, 1 - 1/e from x = %s (segregation.csv)\n",
+          1e3 * *s.segregation_contrast, s.far_field.x, length(s.segregation_length_90).c_str(),
+          length(s.segregation_length_e).c_str());
+    }
+  }
   std::printf("far field          %s\n", s.verdict.c_str());
   std::printf(
       "outputs            %s (series.csv, probes.csv with probes, profiles/, snapshots/, vtk/, "

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "polyseg/io/output_error.hpp"
+#include "polyseg/model/flow2d_segregation.hpp"
 #include "polyseg/model/layers.hpp"
 #include "polyseg/rheology/flow2d/collapse.hpp"
 #include "polyseg/rheology/fully_developed.hpp"
@@ -322,24 +323,10 @@ void Flow2dOutputs::write_layers(const f2::Flow2d& flow) {
   constexpr int kLayers = 3;
   static const char* const kNames[kLayers] = {"bottom", "middle", "top"};
   std::vector<double> moments(static_cast<std::size_t>(kLayers) * count, 0.0);
-  std::vector<double> solid(kLayers, 0.0), cell(static_cast<std::size_t>(count));
-  for (int i = 0; i < g.nx; ++i) {
-    if (std::abs(g.x_centre(i) - spec_.far_field_x) > spec_.window_half_width) continue;
-    double depth = 0.0;
-    for (int j = 0; j < g.nz; ++j) depth += flow.alpha()(i, j) * g.dz();
-    const double thickness = std::min(0.004, depth / 3.0);
-    const double bottom[kLayers] = {0.0, 0.5 * (depth - thickness), depth - thickness};
-    for (int j = 0; j < g.nz; ++j) {
-      psd_->phase_moments(i, j, count, cell.data());
-      const double z0 = j * g.dz(), z1 = z0 + g.dz();
-      for (int l = 0; l < kLayers; ++l) {
-        const double overlap =
-            std::max(0.0, std::min(z1, bottom[l] + thickness) - std::max(z0, bottom[l]));
-        solid[l] += overlap * flow.alpha()(i, j);
-        for (int k = 0; k < count; ++k) moments[l * count + k] += overlap * cell[k];
-      }
-    }
-  }
+  std::vector<double> solid(kLayers, 0.0);
+  for (int i = 0; i < g.nx; ++i)
+    if (std::abs(g.x_centre(i) - spec_.far_field_x) <= spec_.window_half_width)
+      add_column_layers(flow, n, i, count, moments, solid);
   std::vector<double> weights(n), nodes(n);
   for (int l = 0; l < kLayers; ++l) {
     std::span<double> m(moments.data() + l * count, static_cast<std::size_t>(count));

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 
+#include "polyseg/model/flow2d_segregation.hpp"
 #include "polyseg/model/scene_reader.hpp"
 #include "psd_setup.hpp"
 
@@ -63,6 +64,40 @@ Flow2dPsd::Flow2dPsd(const Scene& scene, f2::Flow2d& flow)
   pressure_.resize(static_cast<std::size_t>(g.nz));
   mean_diameter_.resize(static_cast<std::size_t>(g.nx) * g.nz);
   update_mean_diameter();
+  budget_.assign(3 * 2 * static_cast<std::size_t>(n), 0.0);
+  face_moments_.resize(2 * static_cast<std::size_t>(n));
+  for (int k = 0; k < 2 * n; ++k) budget_[3 * k] = total_moment(k);
+}
+
+void Flow2dPsd::set_budget(std::span<const double> counters) {
+  if (counters.size() != budget_.size())
+    throw SceneError("the checkpoint's PSD budget has " + std::to_string(counters.size()) +
+                     " counters; " + std::to_string(nodes_) + " nodes need " +
+                     std::to_string(budget_.size()) + " (start, inflow, outflow of M_0..M_" +
+                     std::to_string(2 * nodes_ - 1) + ")");
+  std::copy(counters.begin(), counters.end(), budget_.begin());
+}
+
+void Flow2dPsd::account_boundaries() {
+  const int n = nodes_;
+  const std::size_t faces = flow_.phase_scalar_boundary_flux(0).size();
+  for (std::size_t f = 0; f < faces; ++f) {
+    std::fill(face_moments_.begin(), face_moments_.end(), 0.0);
+    for (int a = 0; a < n; ++a) {
+      const double phi = flow_.phase_scalar_boundary_flux(a)[f];
+      if (phi == 0.0) continue;
+      const double xi = flow_.phase_scalar_boundary_flux(n + a)[f] / phi;
+      double power = phi;
+      for (double& moment : face_moments_) {
+        moment += power;
+        power *= xi;
+      }
+    }
+    // Every scalar's face value is F psi_donor with psi >= 0: the sign of M0's is the face's.
+    const bool entering = face_moments_[0] >= 0.0;
+    for (int k = 0; k < 2 * n; ++k)
+      budget_[3 * k + (entering ? 1 : 2)] += entering ? face_moments_[k] : -face_moments_[k];
+  }
 }
 
 transport::TransportOperator& Flow2dPsd::column_operator(int cells) {
@@ -83,6 +118,7 @@ int Flow2dPsd::granular_cells(int i) const {
 }
 
 void Flow2dPsd::step(double dt) {
+  account_boundaries();
   const f2::Grid& g = flow_.parameters().grid;
   const int n = nodes_;
   const std::size_t stride = 2 * static_cast<std::size_t>(n);
@@ -177,29 +213,25 @@ void Flow2dPsd::extremes(double& min_weight, double& min_node, double& max_node)
 double Flow2dPsd::total_moment(int k) const {
   const f2::Grid& g = flow_.parameters().grid;
   double total = 0.0;
-  for (int a = 0; a < nodes_; ++a)
-    for (int j = 0; j < g.nz; ++j)
-      for (int i = 0; i < g.nx; ++i) total += flow_.phase_scalar(k * nodes_ + a)(i, j);
+  if (k < 2) {
+    for (int a = 0; a < nodes_; ++a)
+      for (int j = 0; j < g.nz; ++j)
+        for (int i = 0; i < g.nx; ++i) total += flow_.phase_scalar(k * nodes_ + a)(i, j);
+  } else {
+    for (int a = 0; a < nodes_; ++a) {
+      for (int j = 0; j < g.nz; ++j) {
+        for (int i = 0; i < g.nx; ++i) {
+          const double phi = flow_.phase_scalar(a)(i, j);
+          if (phi > 0.0) total += phi * std::pow(flow_.phase_scalar(nodes_ + a)(i, j) / phi, k);
+        }
+      }
+    }
+  }
   return total * g.dx() * g.dz();
 }
 
-double Flow2dPsd::moment_inflow(int k) const {
-  double inflow = 0.0;
-  for (int a = 0; a < nodes_; ++a) inflow += flow_.phase_scalar_inflow(k * nodes_ + a);
-  return inflow;
-}
-
 void Flow2dPsd::phase_moments(int i, int j, int count, double* out) const {
-  std::fill(out, out + count, 0.0);
-  for (int a = 0; a < nodes_; ++a) {
-    const double phi = flow_.phase_scalar(a)(i, j);
-    const double xi = phi > 0.0 ? flow_.phase_scalar(nodes_ + a)(i, j) / phi : 0.0;
-    double power = phi;
-    for (int k = 0; k < count; ++k) {
-      out[k] += power;
-      power *= xi;
-    }
-  }
+  model::phase_moments(flow_, nodes_, i, j, count, out);
 }
 
 void Flow2dPsd::cell_moments(int i, int j, int count, double* out) const {

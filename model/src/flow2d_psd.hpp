@@ -15,6 +15,7 @@
 // surface of the chute slopes by less than a degree away from the inlet front.
 // Two-way coupling: d = M1/M0 per cell into the flow's inertial number (Eq. 5.28).
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "polyseg/model/scene.hpp"
@@ -43,10 +44,21 @@ class Flow2dPsd {
   void cell_moments(int i, int j, int count, double* out) const;
   /// Phase-weighted M_k (per unit total volume) of cell (i, j).
   void phase_moments(int i, int j, int count, double* out) const;
-  /// Sum over the cells of M_k (k = 0: sum_a Phi_a, k = 1: sum_a Sigma_a) dx dz [m^2 (m)],
-  /// and what entered through the boundaries since the start.
+  /// Sum over the cells of M_k dx dz [m^2 m^k per unit width], k >= 0 (k = 0: sum_a Phi_a,
+  /// k = 1: sum_a Sigma_a; k >= 2: sum_a Phi_a xi_a^k, nonlinear in the unknowns).
   [[nodiscard]] double total_moment(int k) const;
-  [[nodiscard]] double moment_inflow(int k) const;
+  /// The budget of M_k, k = 0..2n-1, since the start: the total then, what entered and what
+  /// left through the boundaries (both >= 0), summed over the faces of every step from the
+  /// faces' weights and weighted nodes (Flow2d::phase_scalar_boundary_flux): at a face the
+  /// flux of M_k is sum_a f_phi_a (f_sigma_a / f_phi_a)^k, the donor's nodes carried by the
+  /// solid's flux.
+  [[nodiscard]] double moment_start(int k) const { return budget_[3 * k]; }
+  [[nodiscard]] double moment_inflow(int k) const { return budget_[3 * k + 1]; }
+  [[nodiscard]] double moment_outflow(int k) const { return budget_[3 * k + 2]; }
+  /// The budget counters (start, inflow, outflow of M_0..M_{2n-1}), for a checkpoint, and
+  /// back; set_budget throws SceneError for another count.
+  [[nodiscard]] const std::vector<double>& budget() const { return budget_; }
+  void set_budget(std::span<const double> counters);
   /// Over the cells with alpha >= 1/2: the smallest weight per unit solid volume, and the
   /// range of the nodes whose weight exceeds 1e-8.
   void extremes(double& min_weight, double& min_node, double& max_node) const;
@@ -56,6 +68,8 @@ class Flow2dPsd {
 
  private:
   transport::TransportOperator& column_operator(int cells);
+  /// Adds the last flow step's boundary fluxes of M_0..M_{2n-1} to the budget.
+  void account_boundaries();
   [[nodiscard]] int granular_cells(int i) const;
 
   const Scene& scene_;
@@ -64,6 +78,8 @@ class Flow2dPsd {
   double size_min_, size_max_, feed_mean_;
   std::vector<std::unique_ptr<transport::TransportOperator>> operators_;  ///< by cell count
   std::vector<double> y_, ydot_, zero_, shear_, pressure_, mean_diameter_;
+  std::vector<double> budget_;        ///< start, inflow, outflow of each M_k
+  std::vector<double> face_moments_;  ///< M_0..M_{2n-1} through one face
   long clipped_ = 0;
   long round_off_ = 0;
 };

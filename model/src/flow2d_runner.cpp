@@ -11,8 +11,10 @@
 #include <sstream>
 
 #include "flow2d_outputs.hpp"
+#include "polyseg/io/csv_writer.hpp"
 #include "polyseg/io/output_error.hpp"
 #include "polyseg/model/checkpoint.hpp"
+#include "polyseg/model/flow2d_segregation.hpp"
 #include "polyseg/model/progress.hpp"
 #include "polyseg/model/scene_reader.hpp"
 #include "polyseg/rheology/errors.hpp"
@@ -122,6 +124,26 @@ std::string verdict_text(const Flow2dSpec& spec, const Flow2dRunSummary& s,
   return out;
 }
 
+/// segregation.csv: the layers' mean diameters per x-column at the end (flow2d_segregation.hpp).
+void write_segregation(const Scene& scene, const SegregationProfile& profile, double time,
+                       const fs::path& file) {
+  const std::vector<io::CsvComment> comments = {
+      {"scene", scene.name},
+      {"columns",
+       "per x-column with a bed of >= 3 cells: depth sum alpha dz, M1/M0 of the "
+       "bottom and the top layer (4 mm or a third of the bed) and their contrast"},
+      {"t", std::to_string(time)}};
+  const std::vector<io::CsvColumn> columns = {
+      {"x", "m"}, {"depth", "m"}, {"d_bottom", "m"}, {"d_top", "m"}, {"contrast", "m"}};
+  io::CsvWriter writer(file, comments, columns);
+  for (std::size_t e = 0; e < profile.x.size(); ++e) {
+    const double row[] = {profile.x[e], profile.depth[e], profile.d_bottom[e], profile.d_top[e],
+                          profile.d_top[e] - profile.d_bottom[e]};
+    writer.write_row(row);
+  }
+  writer.flush();
+}
+
 void write_summary(const Flow2dRunSummary& s, const fs::path& file, const std::string& failure) {
   nlohmann::json out;
   out["scene"] = s.scene;
@@ -167,6 +189,24 @@ void write_summary(const Flow2dRunSummary& s, const fs::path& file, const std::s
   out["psd_max_m0_deviation"] = s.psd_max_m0_deviation;
   out["psd_m0_budget_error"] = s.psd_m0_budget_error;
   out["psd_m1_budget_error"] = s.psd_m1_budget_error;
+  out["psd_moment_budgets"] = nlohmann::json::array();
+  for (const MomentBudget& b : s.psd_moment_budgets)
+    out["psd_moment_budgets"].push_back({{"k", b.k},
+                                         {"start", b.start},
+                                         {"inflow", b.inflow},
+                                         {"outflow", b.outflow},
+                                         {"now", b.now},
+                                         {"residual", b.residual},
+                                         {"relative", b.relative()}});
+  if (s.segregation_contrast) {
+    nlohmann::json segregation = {{"x_far", s.far_field.x},
+                                  {"contrast_far", *s.segregation_contrast}};
+    segregation["length_90"] =
+        s.segregation_length_90 ? nlohmann::json(*s.segregation_length_90) : nlohmann::json();
+    segregation["length_1_minus_1_over_e"] =
+        s.segregation_length_e ? nlohmann::json(*s.segregation_length_e) : nlohmann::json();
+    out["segregation"] = segregation;
+  }
   out["psd_min_weight"] = s.psd_min_weight;
   out["psd_min_node"] = s.psd_min_node;
   out["psd_max_node"] = s.psd_max_node;
@@ -193,9 +233,6 @@ Flow2dRunSummary run_flow2d_scene(const RunOptions& options) {
   start(spec, flow);
   std::unique_ptr<Flow2dPsd> psd;
   if (spec.transports_psd) psd = std::make_unique<Flow2dPsd>(scene, flow);
-  // The totals of M0 and M1 at the start, for their budgets (in the checkpoint's state after
-  // the far-field history's start volume).
-  double psd_start[2] = {psd ? psd->total_moment(0) : 0.0, psd ? psd->total_moment(1) : 0.0};
   Flow2dRunSummary summary;
   summary.scene = scene.name;
   summary.initial_solid_volume = flow.diagnostics().solid_volume;
@@ -207,9 +244,17 @@ Flow2dRunSummary run_flow2d_scene(const RunOptions& options) {
       throw SceneError(checkpoint_file.string() +
                        ": the checkpoint was written by a different scene or overrides; rerun "
                        "without --restart");
-    if (checkpoint.solver_state.empty() || checkpoint.state.empty() ||
-        checkpoint.state.size() < 3 || checkpoint.state.size() % 2 == 0)
-      throw SceneError(checkpoint_file.string() + ": not a checkpoint of a 2D flow run");
+    // state: the start's solid volume, the count of PSD budget counters and the counters,
+    // then (time, far-field surface velocity) per output time.
+    const std::vector<double>& state = checkpoint.state;
+    const std::size_t counters = psd ? psd->budget().size() : 0;
+    if (checkpoint.solver_state.empty() || state.size() < 2 ||
+        state[1] != static_cast<double>(counters) || state.size() < 2 + counters ||
+        (state.size() - 2 - counters) % 2 != 0)
+      throw SceneError(checkpoint_file.string() +
+                       ": not a checkpoint of this 2D flow run (expected the solid volume, " +
+                       std::to_string(counters) +
+                       " PSD budget counters and the far-field history)");
     std::istringstream in(checkpoint.solver_state, std::ios::binary);
     try {
       flow.load_checkpoint(in);
@@ -217,12 +262,11 @@ Flow2dRunSummary run_flow2d_scene(const RunOptions& options) {
       throw SceneError(checkpoint_file.string() + ": " + error.what());
     }
     index = checkpoint.output_index;
-    summary.initial_solid_volume = checkpoint.state[0];
-    psd_start[0] = checkpoint.state[1];
-    psd_start[1] = checkpoint.state[2];
-    for (std::size_t k = 3; k + 1 < checkpoint.state.size(); k += 2) {
-      history_t.push_back(checkpoint.state[k]);
-      history_u.push_back(checkpoint.state[k + 1]);
+    summary.initial_solid_volume = state[0];
+    if (psd) psd->set_budget(std::span<const double>(state).subspan(2, counters));
+    for (std::size_t k = 2 + counters; k + 1 < state.size(); k += 2) {
+      history_t.push_back(state[k]);
+      history_u.push_back(state[k + 1]);
     }
   } else {
     copy_scene_file(options);
@@ -255,7 +299,8 @@ Flow2dRunSummary run_flow2d_scene(const RunOptions& options) {
     c.time = flow.time();
     c.output_index = index;
     c.steps = static_cast<long>(flow.diagnostics().steps);
-    c.state = {summary.initial_solid_volume, psd_start[0], psd_start[1]};
+    c.state = {summary.initial_solid_volume, static_cast<double>(psd ? psd->budget().size() : 0)};
+    if (psd) c.state.insert(c.state.end(), psd->budget().begin(), psd->budget().end());
     for (std::size_t k = 0; k < history_t.size(); ++k) {
       c.state.push_back(history_t[k]);
       c.state.push_back(history_u[k]);
@@ -291,8 +336,11 @@ Flow2dRunSummary run_flow2d_scene(const RunOptions& options) {
   if (!failure.empty()) {
     std::istringstream in(last_good.solver_state, std::ios::binary);
     flow.load_checkpoint(in);
-    history_t.resize((last_good.state.size() - 3) / 2);
-    history_u.resize((last_good.state.size() - 3) / 2);
+    const std::size_t history = (last_good.state.size() - 2 - (psd ? psd->budget().size() : 0)) / 2;
+    history_t.resize(history);
+    history_u.resize(history);
+    if (psd)
+      psd->set_budget(std::span<const double>(last_good.state).subspan(2, psd->budget().size()));
   }
   summary.end_time = flow.time();
   summary.wall_seconds =
@@ -323,11 +371,21 @@ Flow2dRunSummary run_flow2d_scene(const RunOptions& options) {
   if (psd) {
     summary.psd_clipped_values = psd->clipped_values();
     psd->extremes(summary.psd_min_weight, summary.psd_min_node, summary.psd_max_node);
-    double* errors[2] = {&summary.psd_m0_budget_error, &summary.psd_m1_budget_error};
-    for (int k = 0; k < 2; ++k) {
-      const double total = psd->total_moment(k);
-      *errors[k] = (total - (psd_start[k] + psd->moment_inflow(k))) / total;
+    for (int k = 0; k < 2 * psd->nodes(); ++k) {
+      MomentBudget b{k, psd->moment_start(k), psd->moment_inflow(k), psd->moment_outflow(k),
+                     psd->total_moment(k)};
+      b.residual = b.now - (b.start + b.inflow - b.outflow);
+      summary.psd_moment_budgets.push_back(b);
     }
+    summary.psd_m0_budget_error = summary.psd_moment_budgets[0].relative();
+    summary.psd_m1_budget_error = summary.psd_moment_budgets[1].relative();
+    const SegregationProfile profile = segregation_profile(flow, psd->nodes());
+    write_segregation(scene, profile, flow.time(), options.output_directory / "segregation.csv");
+    const int far_column =
+        static_cast<int>(std::floor(summary.far_field.x / spec.parameters.grid.dx()));
+    summary.segregation_contrast = contrast_at(profile, far_column);
+    summary.segregation_length_90 = segregation_length(profile, far_column, 0.9);
+    summary.segregation_length_e = segregation_length(profile, far_column, 1.0 - std::exp(-1.0));
     const f2::Grid& g = spec.parameters.grid;
     double m0 = 0.0;
     for (int j = 0; j < g.nz; ++j)

@@ -5,13 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <string>
 
 #include "polyseg/model/flow2d_runner.hpp"
+#include "polyseg/model/flow2d_segregation.hpp"
 #include "polyseg/model/runner.hpp"
 #include "polyseg/model/scene_reader.hpp"
 
@@ -28,13 +31,20 @@ std::string read(const fs::path& file) {
   return text.str();
 }
 
-TEST(Flow2dFarField, ALinearProfileGivesTheMidpointFluxAndTheTopCellsVelocity) {
+/// A bed 15 mm deep at rest (d = 1 mm) on a grid of nx x 30 cells, lx x 3 cm.
+std::unique_ptr<f2::Flow2d> filled_bed(int nx, double lx) {
   f2::FlowParameters p;
-  p.grid = {4, 30, 0.02, 0.03};
+  p.grid = {nx, 30, lx, 0.03};
   p.inclination = 0.3;
-  f2::Flow2d flow(p);
-  flow.set_mean_diameter(1e-3);
-  flow.set_fill_height(0.015);
+  auto flow = std::make_unique<f2::Flow2d>(p);
+  flow->set_mean_diameter(1e-3);
+  flow->set_fill_height(0.015);
+  return flow;
+}
+
+TEST(Flow2dFarField, ALinearProfileGivesTheMidpointFluxAndTheTopCellsVelocity) {
+  const std::unique_ptr<f2::Flow2d> bed = filled_bed(4, 0.02);
+  f2::Flow2d& flow = *bed;
   flow.set_velocity_u([](double, double z) { return 100.0 * z; });
   const FarField far = measure_far_field(flow, 0.012);
   EXPECT_DOUBLE_EQ(far.x, 0.0125);
@@ -194,6 +204,7 @@ fs::path psd_chute_scene(const std::string& name, const std::string& segregation
   fs::remove_all(dir);
   fs::create_directories(dir);
   fs::copy_file(fs::path(POLYSEG_CASES_DIR) / "psd" / "table51_10class.csv", dir / "psd.csv");
+  fs::copy_file(fs::path(POLYSEG_CASES_DIR) / "psd" / "fine_10class.csv", dir / "fine.csv");
   std::ofstream(dir / "scene.toml")
       << "[scene]\nname = \"" << name << "\"\n"
       << "[geometry]\nlength = \"10 cm\"\nheight = \"2 cm\"\ncells_x = 20\ncells_z = 10\n"
@@ -214,7 +225,18 @@ fs::path psd_chute_scene(const std::string& name, const std::string& segregation
 TEST(Flow2dPsdRun, AFeedEqualToTheFillKeepsTheNodesUniformWithoutSegregation) {
   const fs::path scene = psd_chute_scene("uniform", "type = \"none\"");
   RunOptions options{scene, {}, scene.parent_path() / "out", false, false, true};
-  run_flow2d_scene(options);
+  const Flow2dRunSummary summary = run_flow2d_scene(options);
+  // With the same two nodes everywhere no mixing changes any M_k: every budget closes to
+  // round-off, M2 and M3 too, and what enters carries the feed's M_k per unit solid volume
+  // (Table 5.1: M0 = 1, M3 = 2.2346e-9 m^3).
+  ASSERT_EQ(summary.psd_moment_budgets.size(), 4u);
+  for (const MomentBudget& b : summary.psd_moment_budgets) {
+    EXPECT_LT(std::abs(b.relative()), 1e-12) << "M" << b.k;
+    EXPECT_GT(b.inflow, 0.0) << "M" << b.k;
+    EXPECT_GT(b.outflow, 0.0) << "M" << b.k;
+  }
+  EXPECT_NEAR(summary.psd_moment_budgets[3].inflow / summary.psd_moment_budgets[0].inflow,
+              2.2346e-9, 1e-4 * 2.2346e-9);
   // Table 5.1: the moments of the fill and the feed; every layer keeps them (M0 = 1 per unit
   // solid volume) and so the same two nodes.
   std::ifstream in(options.output_directory / "layers.csv");
@@ -249,13 +271,30 @@ TEST(Flow2dPsdRun, SegregationSeparatesTheLayersAndARestartContinuesBitForBit) {
   // The segregation fluxes balance over the nodes at every face (transport_operator.hpp):
   // M0 per unit solid volume stays 1 in every full cell.
   EXPECT_LT(summary.psd_max_m0_deviation, 1e-12);
+  // The feed equals the fill, so every cell holds the same two nodes (segregation moves phi_a
+  // and sigma_a alike; without node gradients there are no sources): no flux mixes
+  // different nodes, and M2, M3 close to round-off as well.
+  ASSERT_EQ(summary.psd_moment_budgets.size(), 4u);
+  for (int k = 2; k < 4; ++k)
+    EXPECT_LT(std::abs(summary.psd_moment_budgets[k].relative()), 1e-13) << "M" << k;
+  // The far field's layers have separated, from a well-mixed inlet.
+  ASSERT_TRUE(summary.segregation_contrast && summary.segregation_length_90);
+  EXPECT_GT(*summary.segregation_contrast, 0.0);
+  EXPECT_LE(*summary.segregation_length_90, summary.far_field.x);
   RunOptions first{scene, {"output.end_time=0.1"}, scene.parent_path() / "parts", false, false,
                    true};
   run_flow2d_scene(first);
   RunOptions rest = first;
   rest.overrides = {};
   rest.restart = true;
-  run_flow2d_scene(rest);
+  const Flow2dRunSummary continued = run_flow2d_scene(rest);
+  // The checkpoint carries the M_k budgets: the restarted run's equal the whole run's.
+  ASSERT_EQ(continued.psd_moment_budgets.size(), summary.psd_moment_budgets.size());
+  for (std::size_t k = 0; k < summary.psd_moment_budgets.size(); ++k) {
+    EXPECT_EQ(continued.psd_moment_budgets[k].inflow, summary.psd_moment_budgets[k].inflow);
+    EXPECT_EQ(continued.psd_moment_budgets[k].outflow, summary.psd_moment_budgets[k].outflow);
+    EXPECT_EQ(continued.psd_moment_budgets[k].residual, summary.psd_moment_budgets[k].residual);
+  }
   EXPECT_EQ(read(whole.output_directory / "layers.csv"),
             read(first.output_directory / "layers.csv"));
   EXPECT_EQ(read(whole.output_directory / "snapshots/snapshot_0001.csv"),
@@ -276,6 +315,78 @@ TEST(Flow2dPsdRun, SegregationSeparatesTheLayersAndARestartContinuesBitForBit) {
     return std::stod(value);
   };
   EXPECT_GT(m1(last_top), m1(last_bottom) + 1e-6);
+}
+
+TEST(Flow2dSegregation, AnExponentialApproachAlongTheChuteGivesItsLength) {
+  // A manufactured bed 15 mm deep of two sizes d1, d2 whose coarse fraction is linear in z,
+  // f = 1/2 + s(x) (z/h - 1/2), with s = 1 - exp(-x/L): the cells' centre values are their
+  // averages, so the bottom layer [0, 4 mm] has f(2 mm), the top one [11, 15 mm] f(13 mm), and
+  // the contrast is c(x) = (d2 - d1) s(x) 11/15. L_f solves s(x) = f s(x_far).
+  const std::unique_ptr<f2::Flow2d> bed = filled_bed(200, 1.0);
+  f2::Flow2d& flow = *bed;
+  const double d1 = 1e-3, d2 = 1.5e-3, h = 0.015, length = 0.2;
+  flow.carry_phase_scalars({0.5, 0.5, 0.5 * d1, 0.5 * d2});
+  const f2::Grid& g = flow.parameters().grid;
+  auto s = [&](double x) { return 1.0 - std::exp(-x / length); };
+  for (int i = 0; i < g.nx; ++i) {
+    for (int j = 0; j < g.nz; ++j) {
+      const double alpha = flow.alpha()(i, j);
+      const double f = 0.5 + s(g.x_centre(i)) * (g.z_centre(j) / h - 0.5);
+      flow.phase_scalar(0)(i, j) = alpha * (1.0 - f);
+      flow.phase_scalar(1)(i, j) = alpha * f;
+      flow.phase_scalar(2)(i, j) = alpha * (1.0 - f) * d1;
+      flow.phase_scalar(3)(i, j) = alpha * f * d2;
+    }
+  }
+  flow.phase_scalars_changed();
+  const SegregationProfile profile = segregation_profile(flow, 2);
+  ASSERT_EQ(profile.x.size(), 200u);
+  const int far = 160;  // x = 0.8025 m
+  const double x_far = g.x_centre(far);
+  ASSERT_TRUE(contrast_at(profile, far));
+  EXPECT_NEAR(*contrast_at(profile, far), (d2 - d1) * s(x_far) * 11.0 / 15.0, 1e-12 * d2);
+  for (const double fraction : {0.9, 1.0 - std::exp(-1.0), 0.5}) {
+    const double expected = -length * std::log(1.0 - fraction * s(x_far));
+    const std::optional<double> measured = segregation_length(profile, far, fraction);
+    ASSERT_TRUE(measured) << fraction;
+    // Linear between cell centres 5 mm apart: the interpolation error is ~2e-5 m, a cell
+    // centre instead of the crossing would be off by up to 2.5e-3 m.
+    EXPECT_NEAR(*measured, expected, 1e-4) << fraction;
+  }
+  // Without a bed upstream of x = 0.1 m the search ends at the first column with one.
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < g.nz; ++j)
+      for (int k = 0; k < 4; ++k) flow.phase_scalar(k)(i, j) = 0.0;
+  const SegregationProfile cut = segregation_profile(flow, 2);
+  EXPECT_DOUBLE_EQ(*segregation_length(cut, far, 0.1), g.x_centre(20));
+  // A far field without grains of the PSD has none.
+  EXPECT_FALSE(segregation_length(cut, 5, 0.9));
+}
+
+TEST(Flow2dPsdRun, MixingAFineFillWithTheFeedLosesM2AndM3ButConservesM0AndM1) {
+  // A fill finer than the feed, no segregation (c = 6e12 1/s^2) and no diffusion: only the
+  // bulk advection acts. A cell that receives a flux of the other nodes replaces its node
+  // xi_a by the mean of its own and the donor's, and the mean's k-th power is below the mean
+  // of the k-th powers (Jensen, k >= 2): the upwind mixing loses M2 and M3, while M0 and M1,
+  // linear in the transported Phi_a and Sigma_a, stay conserved.
+  const fs::path scene = psd_chute_scene("mixing", "type = \"marks\"\nc = 6e12");
+  RunOptions options{
+      scene,
+      {"initial.classes=\"fine.csv\"", "flow.inlet.classes=\"psd.csv\"", "diffusivity.D=0"},
+      scene.parent_path() / "out",
+      false,
+      false,
+      true};
+  const Flow2dRunSummary summary = run_flow2d_scene(options);
+  ASSERT_EQ(summary.psd_moment_budgets.size(), 4u);
+  EXPECT_LT(std::abs(summary.psd_m0_budget_error), 1e-13);
+  EXPECT_LT(std::abs(summary.psd_m1_budget_error), 1e-13);
+  for (int k = 2; k < 4; ++k) {
+    const MomentBudget& b = summary.psd_moment_budgets[k];
+    std::printf("[ budget   ] M%d relative residual %.2e\n", k, b.relative());
+    EXPECT_LT(b.relative(), -1e-6) << "M" << k;
+    EXPECT_GT(b.relative(), -1e-2) << "M" << k;
+  }
 }
 
 /// Layer M1/M0 at time t from a layers.csv, in the file's layer order.

@@ -14,6 +14,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "polyseg/model/runner.hpp"
 #include "polyseg/model/scene.hpp"
@@ -69,6 +70,18 @@ FarFieldVerdict judge_far_field(std::span<const double> times, std::span<const d
                                 double window, double tolerance);
 const char* to_string(FarFieldTrend trend);
 
+/// The budget of the total M_k of a transported PSD over a run [m^2 m^k per unit width]:
+/// now = start + inflow - outflow + residual. The residual is round-off for M0 and M1 (linear
+/// in the transported weights and weighted nodes, whose fluxes and sources conserve them);
+/// for k >= 2 it is what the numerical mixing of nodes in a cell and the discrete DQMOM
+/// sources change (docs/flow2d.md).
+struct MomentBudget {
+  int k = 0;
+  double start = 0.0, inflow = 0.0, outflow = 0.0, now = 0.0, residual = 0.0;
+  /// residual / (start + inflow): relative to all of M_k that was in the chute.
+  [[nodiscard]] double relative() const { return residual / (start + inflow); }
+};
+
 struct Flow2dRunSummary {
   std::string scene;
   double start_time = 0.0, end_time = 0.0;
@@ -97,10 +110,16 @@ struct Flow2dRunSummary {
   long psd_clipped_values = 0;
   double psd_max_m0_deviation = 0.0;
   /// Budgets of the total M0 and M1 (sum over the cells of sum_a Phi_a, Sigma_a dx dz):
-  /// now - (start + inflow - outflow), relative to now; round-off, as the transport and the
-  /// sources conserve both (clipping beyond round-off would not).
+  /// their MomentBudget::relative(); round-off, as the transport and the sources conserve
+  /// both (clipping beyond round-off would not).
   double psd_m0_budget_error = 0.0;
   double psd_m1_budget_error = 0.0;
+  /// The budgets of M_0..M_{2n-1}.
+  std::vector<MomentBudget> psd_moment_budgets;
+  /// At the end (flow2d_segregation.hpp): the contrast d_top - d_bottom of the layers at the
+  /// far field's x-cell [m], and the segregation lengths L_0.9 and L_{1-1/e} [m] (nullopt
+  /// without a bed or a positive contrast there).
+  std::optional<double> segregation_contrast, segregation_length_90, segregation_length_e;
   /// At the end, over the cells with alpha >= 1/2: the smallest weight per unit solid volume
   /// and the node range of the weights above 1e-8 [m].
   double psd_min_weight = 0.0, psd_min_node = 0.0, psd_max_node = 0.0;
