@@ -16,13 +16,16 @@ LineCg::LineCg(int width, int height)
       q_(width * height) {}
 
 void LineCg::precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
-  const int n = width_ * height_;
-  // Forward sweep of every line at once (rows of one z-level are contiguous), then back.
-  for (int k = 0; k < n; ++k) {
-    const double below = k >= width_ ? z[k - width_] : 0.0;
-    z[k] = (r[k] - lower_[k] * below) * inv_pivot_[k];
+  // Forward sweep of every line at once, then back, one z-level at a time: the rows of a
+  // level are contiguous and independent, so each level's loop vectorises.
+  const std::size_t w = static_cast<std::size_t>(width_);
+  for (std::size_t i = 0; i < w; ++i) z[i] = r[i] * inv_pivot_[i];
+  for (std::size_t k0 = w; k0 < w * height_; k0 += w) {
+    for (std::size_t k = k0; k < k0 + w; ++k) z[k] = (r[k] - lower_[k] * z[k - w]) * inv_pivot_[k];
   }
-  for (int k = n - width_ - 1; k >= 0; --k) z[k] -= upper_[k] * inv_pivot_[k] * z[k + width_];
+  for (std::size_t k0 = w * (height_ - 1); k0 > 0; k0 -= w) {
+    for (std::size_t k = k0 - w; k < k0; ++k) z[k] -= upper_[k] * z[k + w];
+  }
 }
 
 int LineCg::solve(const Eigen::SparseMatrix<double>& a, const std::vector<int>& diagonal_slot,
@@ -37,8 +40,9 @@ int LineCg::solve(const Eigen::SparseMatrix<double>& a, const std::vector<int>& 
     lower_[k] = (south >= 0 && k >= width_) ? values[south] : 0.0;
     upper_[k] = (north >= 0 && k + width_ < n) ? values[north] : 0.0;
     double d = values[diagonal_slot[k]];
-    if (k >= width_) d -= lower_[k] * upper_[k - width_] * inv_pivot_[k - width_];
+    if (k >= width_) d -= lower_[k] * upper_[k - width_];
     inv_pivot_[k] = 1.0 / d;
+    upper_[k] *= inv_pivot_[k];  // the back sweep's factor, made once per solve
   }
   const double target = tolerance * b.norm();
   // A is symmetric: A^T x reads each column of the column-major storage as a row, a gather

@@ -65,12 +65,33 @@ void VariablePoisson::apply(Field& x, Field& ax) const {
   }
 }
 
-double VariablePoisson::dot(const Field& a, const Field& b) const {
-  double sum = 0.0;
-  for (int j = 0; j < grid_.nz; ++j) {
-    for (int i = 0; i < grid_.nx; ++i) sum += a(i, j) * b(i, j);
+namespace {
+
+/// Sum over the cells of term(row, i) for the rows j = 0..nz-1 (row(j) points at cell (0, j)),
+/// in four interleaved partial sums. One running sum is a chain of dependent additions that
+/// the compiler may not reorder (about 4 cycles per cell): with it the CG's three reductions
+/// per iteration cost as much as its FFT preconditioner on the 500 x 30 chute (perf). The
+/// partial sums change the result at round-off only.
+template <typename Term>
+double sum_cells(int nx, int nz, Term&& term) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  for (int j = 0; j < nz; ++j) {
+    int i = 0;
+    for (; i + 4 <= nx; i += 4) {
+      s0 += term(j, i);
+      s1 += term(j, i + 1);
+      s2 += term(j, i + 2);
+      s3 += term(j, i + 3);
+    }
+    for (; i < nx; ++i) s0 += term(j, i);
   }
-  return sum;
+  return (s0 + s1) + (s2 + s3);
+}
+
+}  // namespace
+
+double VariablePoisson::dot(const Field& a, const Field& b) const {
+  return sum_cells(grid_.nx, grid_.nz, [&](int j, int i) { return a(i, j) * b(i, j); });
 }
 
 double VariablePoisson::operator_norm(const Field& rho_u, const Field& rho_w, Field& x) {
@@ -83,11 +104,13 @@ int VariablePoisson::solve(const Field& rho_u, const Field& rho_w, const Field& 
   const int nx = grid_.nx;
   const int nz = grid_.nz;
   // M^-1 r = -L^-1 r: the FFT solves L z = r for the (negative) Laplacian L.
+  // Returns r . z, summed as z is negated (one pass over the fields instead of two).
   auto precondition = [&]() {
     fft.solve(r_, z_);
-    for (int j = 0; j < nz; ++j) {
-      for (int i = 0; i < nx; ++i) z_(i, j) = -z_(i, j);
-    }
+    return sum_cells(nx, nz, [&](int j, int i) {
+      z_(i, j) = -z_(i, j);
+      return r_(i, j) * z_(i, j);
+    });
   };
   set_coefficients(rho_u, rho_w);
   apply(phi, q_);
@@ -99,25 +122,23 @@ int VariablePoisson::solve(const Field& rho_u, const Field& rho_w, const Field& 
   if (std::sqrt(dot(r_, r_)) <= target) {
     iterations = 0;
   } else {
-    precondition();
+    double rz = precondition();
     p_ = z_;
-    double rz = dot(r_, z_);
     for (int iteration = 1; iteration <= max_iterations; ++iteration) {
       apply(p_, q_);
       const double step = rz / dot(p_, q_);
       if (!std::isfinite(step)) break;
-      for (int j = 0; j < nz; ++j) {
-        for (int i = 0; i < nx; ++i) {
-          phi(i, j) += step * p_(i, j);
-          r_(i, j) -= step * q_(i, j);
-        }
-      }
-      if (std::sqrt(dot(r_, r_)) <= target) {
+      // The update and the new residual's norm in one pass.
+      const double rr = sum_cells(nx, nz, [&](int j, int i) {
+        phi(i, j) += step * p_(i, j);
+        r_(i, j) -= step * q_(i, j);
+        return r_(i, j) * r_(i, j);
+      });
+      if (std::sqrt(rr) <= target) {
         iterations = iteration;
         break;
       }
-      precondition();
-      const double rz_next = dot(r_, z_);
+      const double rz_next = precondition();
       const double beta = rz_next / rz;
       rz = rz_next;
       for (int j = 0; j < nz; ++j) {

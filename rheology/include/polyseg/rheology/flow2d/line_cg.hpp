@@ -30,7 +30,7 @@ class LineCg {
   int height_;
   std::vector<double> inv_pivot_;  // Thomas pivots 1/d of every row
   std::vector<double> lower_;      // coupling to the row below in the line (0 at its start)
-  std::vector<double> upper_;      // coupling to the row above (0 at its end)
+  std::vector<double> upper_;      // coupling to the row above (0 at its end) / its pivot
   Eigen::VectorXd r_, z_, p_, q_;
 };
 
