@@ -1,14 +1,16 @@
 #!/usr/bin/python3
 """Work-precision diagrams of `polyseg study` (docs/study.md).
 
-Usage: plot_study.py STUDY_CSV [STUDY_CSV ...] [--out DIR]   (DIR defaults to the CSV's folder)
+Usage: plot_study.py STUDY_CSV [STUDY_CSV ...] [--out DIR] [--time wall|cpu]
+       (DIR defaults to the CSV's folder; --time cpu: the runs' CPU time, robust on a shared
+       machine, from the study.csv column cpu_seconds)
        plot_study.py --self-test
 
 Per scene: study_<scene>.png with two log-log panels, error of the layer mean diameter
-d = M1/M0 against wall time, one curve per family: (left) against the discretisation reference,
+d = M1/M0 against wall (or CPU) time, one curve per family: (left) against the discretisation reference,
 (right) against the 10-class PSD reference. Prints, as markdown, the observed orders of the
 families that vary geometry.cells_z and the Pareto front (runs no other run beats in both
-wall time and PSD error). Debian's /usr/bin/python3 carries matplotlib.
+time and PSD error). Debian's /usr/bin/python3 carries matplotlib.
 """
 import argparse
 import csv
@@ -23,7 +25,7 @@ def read_rows(path):
     with open(path, newline="") as handle:
         rows = list(csv.DictReader(handle))
     for row in rows:
-        for key in ("wall_seconds", "error_disc_d", "error_disc_moments", "error_psd_d",
+        for key in ("wall_seconds", "cpu_seconds", "error_disc_d", "error_disc_moments", "error_psd_d",
                     "error_psd_moments"):
             row[key] = float(row[key]) if row.get(key) not in (None, "") else math.nan
         row["cells_z"] = int(row["cells_z"])
@@ -52,16 +54,16 @@ def observed_orders(rows):
     return out
 
 
-def pareto_front(rows, key):
-    done = [r for r in rows if r["completed"] and r[key] > 0 and r["wall_seconds"] > 0]
+def pareto_front(rows, key, time="wall_seconds"):
+    done = [r for r in rows if r["completed"] and r[key] > 0 and r[time] > 0]
     front = []
-    for r in sorted(done, key=lambda r: (r["wall_seconds"], r[key])):
+    for r in sorted(done, key=lambda r: (r[time], r[key])):
         if not front or r[key] < front[-1][key]:
             front.append(r)
     return front
 
 
-def plot(rows, out_png):
+def plot(rows, out_png, time="wall_seconds"):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -72,15 +74,15 @@ def plot(rows, out_png):
                                           ("error_psd_d", "against the 10-class PSD reference"))):
         ax = axes[panel]
         for index, (name, members) in enumerate(families(rows).items()):
-            points = [(r["wall_seconds"], r[key], r["value"]) for r in members
-                      if r[key] > 0 and r["wall_seconds"] > 0]
+            points = [(r[time], r[key], r["value"]) for r in members
+                      if r[key] > 0 and r[time] > 0]
             if not points:
                 continue
             xs, ys, labels = zip(*points)
             ax.loglog(xs, ys, marker=MARKERS[index % len(MARKERS)], label=name)
             for x, y, label in points:
                 ax.annotate(label, (x, y), textcoords="offset points", xytext=(3, 3), fontsize=7)
-        ax.set_xlabel("wall time [s]")
+        ax.set_xlabel(("CPU" if time == "cpu_seconds" else "wall") + " time [s]")
         ax.set_ylabel("max relative error of layer d = M1/M0")
         ax.set_title(f"{scene}: {title}", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
@@ -90,17 +92,18 @@ def plot(rows, out_png):
     plt.close(fig)
 
 
-def report(rows):
+def report(rows, time="wall_seconds"):
     scene = rows[0]["scene"]
     lines = [f"### {scene}", "", "Observed orders (discretisation error of d, cells n1 -> n2):", "",
              "| family | n1 -> n2 | order |", "|---|---|---|"]
     for name, n1, n2, order in observed_orders(rows):
         lines.append(f"| {name} | {n1} -> {n2} | {order:.2f} |")
     for key, what in (("error_disc_d", "discretisation"), ("error_psd_d", "PSD")):
-        lines += ["", f"Pareto front (wall time vs {what} error of d):", "",
-                  "| family | value | wall [s] | error |", "|---|---|---|---|"]
-        for r in pareto_front(rows, key):
-            lines.append(f"| {r['family']} | {r['value']} | {r['wall_seconds']:.3g} | {r[key]:.2e} |")
+        label = "CPU" if time == "cpu_seconds" else "wall"
+        lines += ["", f"Pareto front ({label} time vs {what} error of d):", "",
+                  f"| family | value | {label} [s] | error |", "|---|---|---|---|"]
+        for r in pareto_front(rows, key, time):
+            lines.append(f"| {r['family']} | {r['value']} | {r[time]:.3g} | {r[key]:.2e} |")
     return "\n".join(lines) + "\n"
 
 
@@ -123,6 +126,7 @@ def main():
     parser.add_argument("csv", nargs="*")
     parser.add_argument("--out")
     parser.add_argument("--self-test", action="store_true")
+    parser.add_argument("--time", choices=("wall", "cpu"), default="wall")
     args = parser.parse_args()
     if args.self_test:
         self_test()
@@ -134,11 +138,16 @@ def main():
         if not rows:
             print(f"{path}: no rows", file=sys.stderr)
             return 1
+        time = args.time + "_seconds"
+        if not all(r[time] > 0 for r in rows if r["completed"]):
+            print(f"{path}: --time {args.time}: the column {time} is missing or zero (study.csv "
+                  "files before the CPU column have only wall_seconds)", file=sys.stderr)
+            return 1
         out = args.out or os.path.dirname(os.path.abspath(path))
         os.makedirs(out, exist_ok=True)
         png = os.path.join(out, f"study_{rows[0]['scene']}.png")
-        plot(rows, png)
-        print(report(rows))
+        plot(rows, png, time)
+        print(report(rows, time))
         print(f"wrote {png}\n")
     return 0
 
