@@ -8,3 +8,6 @@ add_test(NAME plot_installed_executable_finds_its_scripts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_plot_test.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/installed ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_installed_executable_finds_its_scripts PROPERTIES TIMEOUT 300)
+# The study's error against a reference it does not run itself (docs/flow2d.md).
+add_test(NAME layer_errors_self_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/study/layer_errors.py --self-test)
