@@ -41,7 +41,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_run import RunDataError, column, layer_figures, read_table  # noqa: E402
+from plot_run import (RunDataError, column, figures_problem, layer_figures,  # noqa: E402
+                      read_table, refusal_problem)
 
 MM = 1e3  # m -> mm
 
@@ -301,26 +302,17 @@ def self_test():
     with tempfile.TemporaryDirectory(prefix="polyseg_plot_flow2d_") as scratch:
         results = os.path.join(scratch, "run")
         write_synthetic_run(results)
-        written = make_figures(results, os.path.join(results, "figures"))
-        if len(written) != 6:
-            print(f"self-test: expected 6 figures, got {written}", file=sys.stderr)
+        problem = figures_problem(make_figures(results, os.path.join(results, "figures")), 6)
+        if problem:
+            print(f"self-test: {problem}", file=sys.stderr)
             return 1
-        for path in written:
-            with open(path, "rb") as handle:
-                if handle.read(8) != b"\x89PNG\r\n\x1a\n":
-                    print(f"self-test: {path} is not a PNG", file=sys.stderr)
-                    return 1
         torn = os.path.join(results, "snapshots", "snapshot_0002.csv")
         with open(torn, "w") as handle:
             handle.write("# cells: 2 x 2\nx,z,alpha,speed\n0.1,0.1,1,0\n0.2,0.1,1,0\n0.1,0.2,1\n")
-        try:
-            make_figures(results, os.path.join(results, "figures"))
-            print("self-test: a torn snapshot must be refused", file=sys.stderr)
+        problem = refusal_problem(make_figures, results, "grid", "a torn snapshot")
+        if problem:
+            print(f"self-test: {problem}", file=sys.stderr)
             return 1
-        except RunDataError as error:
-            if "grid" not in str(error):
-                print(f"self-test: unhelpful message: {error}", file=sys.stderr)
-                return 1
     print("plot_flow2d self-test: ok")
     return 0
 

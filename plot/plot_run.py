@@ -311,34 +311,47 @@ def write_synthetic_run(results, n=3, layer_names=("bottom", "middle", "top")):
                 handle.write(",".join(repr(v) for v in row) + "\n")
 
 
+def figures_problem(written, expected):
+    """Why `written` is not `expected` PNG figures (None when it is): for the self-tests."""
+    if len(written) != expected:
+        return f"expected {expected} figures, got {written}"
+    for path in written:
+        with open(path, "rb") as handle:
+            if handle.read(8) != b"\x89PNG\r\n\x1a\n":
+                return f"{path} is not a PNG"
+    return None
+
+
+def refusal_problem(make, results, needle, what):
+    """Why make(results, figures) did not refuse `what` with a RunDataError naming `needle`
+    (None when it did): for the self-tests."""
+    try:
+        make(results, os.path.join(results, "figures"))
+        return f"{what} must be refused"
+    except RunDataError as error:
+        return None if needle in str(error) else f"unhelpful message: {error}"
+
+
 def self_test():
     """Renders synthetic runs (3 nodes/3 layers and 2 nodes/4 custom layers); 0 on success."""
     with tempfile.TemporaryDirectory(prefix="polyseg_plot_") as scratch:
         for n, names in ((3, ("bottom", "middle", "top")), (2, ("b", "l2", "l3", "surface"))):
             results = os.path.join(scratch, f"run_n{n}")
             write_synthetic_run(results, n, names)
-            written = make_figures(results, os.path.join(results, "figures"))
-            expected = 3 + n
-            if len(written) != expected:
-                print(f"self-test: expected {expected} figures, got {written}", file=sys.stderr)
+            problem = figures_problem(make_figures(results, os.path.join(results, "figures")),
+                                      3 + n)
+            if problem:
+                print(f"self-test: {problem}", file=sys.stderr)
                 return 1
-            for path in written:
-                with open(path, "rb") as handle:
-                    if handle.read(8) != b"\x89PNG\r\n\x1a\n":
-                        print(f"self-test: {path} is not a PNG", file=sys.stderr)
-                        return 1
         broken = os.path.join(scratch, "broken")
         os.makedirs(broken)
         with open(os.path.join(broken, "layers.csv"), "w") as handle:
             handle.write("t,layer,M0\n0,bottom,1\n")
-        try:
-            make_figures(broken, os.path.join(broken, "figures"))
-            print("self-test: a layers.csv without node columns must be refused", file=sys.stderr)
+        problem = refusal_problem(make_figures, broken, "phi_1",
+                                  "a layers.csv without node columns")
+        if problem:
+            print(f"self-test: {problem}", file=sys.stderr)
             return 1
-        except RunDataError as error:
-            if "phi_1" not in str(error):
-                print(f"self-test: unhelpful message: {error}", file=sys.stderr)
-                return 1
     print("plot_run self-test: ok")
     return 0
 
