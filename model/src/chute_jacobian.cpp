@@ -18,14 +18,15 @@ namespace {
 class ChainedSink final : public transport::JacobianSink, public FlowJacobianSink {
  public:
   ChainedSink(integrators::JacobianMatrix& out, const FlowModel& flow, std::span<const double> y,
-              std::size_t stride, int nodes, double size_min, double size_max)
+              std::size_t stride, int nodes, std::span<const double> mean_diameter,
+              std::span<const double> free_m0)
       : out_(out),
         flow_(flow),
         y_(y),
         stride_(stride),
         nodes_(nodes),
-        size_min_(size_min),
-        size_max_(size_max) {}
+        mean_diameter_(mean_diameter),
+        free_m0_(free_m0) {}
 
   void state(std::size_t row, std::size_t column, double value) override {
     out_.add(row, column, value);
@@ -37,16 +38,11 @@ class ChainedSink final : public transport::JacobianSink, public FlowJacobianSin
     add_gradient(row, flow_.cell_shear_rate_gradient(y_, static_cast<int>(cell)), value);
   }
   void mean_diameter(std::size_t row, std::size_t cell, double value) override {
-    // d = clamp(M1/M0) of the cell (ChuteModel::update_flow).
-    const double* weights = y_.data() + cell * stride_;
-    double m0 = 0.0, m1 = 0.0;
-    for (int a = 0; a < nodes_; ++a) {
-      m0 += weights[a];
-      m1 += weights[nodes_ + a];
-    }
-    if (!(m0 > 0.0)) return;
-    const double d = m1 / m0;
-    if (!(d > size_min_ && d < size_max_)) return;
+    // d = M1/M0: d d / d sigma_a = 1/M0, d d / d phi_a = -d/M0; none where d is clamped
+    // (ChuteModel::cell_mean_diameter).
+    const double m0 = free_m0_[cell];
+    if (m0 == 0.0) return;
+    const double d = mean_diameter_[cell];
     for (int a = 0; a < nodes_; ++a) {
       out_.add(row, cell * stride_ + a, -value * d / m0);
       out_.add(row, cell * stride_ + nodes_ + a, value / m0);
@@ -66,7 +62,7 @@ class ChainedSink final : public transport::JacobianSink, public FlowJacobianSin
   std::span<const double> y_;
   std::size_t stride_;
   int nodes_;
-  double size_min_, size_max_;
+  std::span<const double> mean_diameter_, free_m0_;
 };
 
 }  // namespace
@@ -90,7 +86,8 @@ std::string ChuteModel::jacobian_name() const {
 void ChuteModel::jacobian(std::span<const double> y, bool all_terms,
                           integrators::JacobianMatrix& out) const {
   update_flow(y);
-  ChainedSink sink(out, *flow_, y, stride_, nodes_, size_min_, size_max_);
+  for (int c = 0; c < cells_; ++c) cell_mean_diameter(static_cast<std::size_t>(c), y, &free_m0_[c]);
+  ChainedSink sink(out, *flow_, y, stride_, nodes_, mean_diameter_, free_m0_);
   const transport::FlowFields flow{
       velocity_x_, {}, shear_rate_, pressure_, flow_->face_shear_rates()};
   if (all_terms) transport_->add_advection_jacobian(y, flow, sink);

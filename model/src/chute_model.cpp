@@ -64,7 +64,8 @@ ChuteModel::ChuteModel(const Scene& scene)
       shear_rate_(cells_),
       velocity_x_(cells_),
       pressure_(cells_),
-      scratch_(state_size()) {
+      scratch_(state_size()),
+      free_m0_(cells_) {
   const Geometry& g = scene.geometry;
   column_ = {g.cells_z,
              g.depth,
@@ -111,17 +112,23 @@ std::vector<double> ChuteModel::initial_state() const {
   return y;
 }
 
-void ChuteModel::update_flow(std::span<const double> y) const {
-  for (int c = 0; c < cells_; ++c) {
-    const double* cell = y.data() + static_cast<std::size_t>(c) * stride_;
-    double m0 = 0.0, m1 = 0.0;
-    for (int a = 0; a < nodes_; ++a) {
-      m0 += cell[a];
-      m1 += cell[nodes_ + a];
-    }
-    // Eq. 2.50; an emptied cell (m0 -> 0 in a failed trial step) keeps a size inside the PSD.
-    mean_diameter_[c] = m0 > 0.0 ? std::clamp(m1 / m0, size_min_, size_max_) : size_min_;
+double ChuteModel::cell_mean_diameter(std::size_t c, std::span<const double> y,
+                                      double* free_m0) const {
+  const double* cell = y.data() + c * stride_;
+  double m0 = 0.0, m1 = 0.0;
+  for (int a = 0; a < nodes_; ++a) {
+    m0 += cell[a];
+    m1 += cell[nodes_ + a];
   }
+  const bool free = m0 > 0.0 && m1 / m0 > size_min_ && m1 / m0 < size_max_;
+  if (free_m0 != nullptr) *free_m0 = free ? m0 : 0.0;
+  // Eq. 2.50; an emptied cell (m0 -> 0 in a failed trial step) keeps a size inside the PSD.
+  return m0 > 0.0 ? std::clamp(m1 / m0, size_min_, size_max_) : size_min_;
+}
+
+void ChuteModel::update_flow(std::span<const double> y) const {
+  for (int c = 0; c < cells_; ++c)
+    mean_diameter_[c] = cell_mean_diameter(static_cast<std::size_t>(c), y, nullptr);
   flow_->update(y, mean_diameter_, shear_rate_, velocity_x_);
 }
 

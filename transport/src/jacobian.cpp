@@ -23,6 +23,27 @@ struct DualStencil {
       blended[Slots][Nodes];
   std::size_t cell[Slots];
   int used = 0;
+
+  /// Slot s holds cell c of state y (stride, offsets of phi and sigma) as the unknowns.
+  void seed(int s, std::size_t c, std::span<const double> y, std::size_t stride,
+            const std::size_t* offset) {
+    cell[s] = c;
+    const double* values = y.data() + c * stride;
+    for (int a = 0; a < Nodes; ++a) {
+      phi[s][a] = Dual<N>::variable(values[offset[0] + a], s * 2 * Nodes + a);
+      sigma[s][a] = Dual<N>::variable(values[offset[1] + a], s * 2 * Nodes + Nodes + a);
+    }
+  }
+
+  /// sink.state(row, ...) of `scale` times rate's derivatives along slot s's unknowns.
+  void add_state(JacobianSink& sink, std::size_t row, const Dual<N>& rate, int s, double scale,
+                 std::size_t stride, const std::size_t* offset) const {
+    for (int k = 0; k < 2 * Nodes; ++k) {
+      const double value = rate.d[s * 2 * Nodes + k];
+      if (value != 0.0)
+        sink.state(row, cell[s] * stride + offset[k / Nodes] + k % Nodes, scale * value);
+    }
+  }
 };
 
 }  // namespace
@@ -75,12 +96,7 @@ void TransportOperator::advection_jacobian(std::span<const double> y, const Flow
       for (int s = 0; s < stencil.used; ++s)
         if (stencil.cell[s] == c) return s;
       const int s = stencil.used++;
-      stencil.cell[s] = c;
-      const double* cell = y.data() + c * stride;
-      for (int a = 0; a < Nodes; ++a) {
-        stencil.phi[s][a] = Dual<N>::variable(cell[offset[0] + a], s * 2 * Nodes + a);
-        stencil.sigma[s][a] = Dual<N>::variable(cell[offset[1] + a], s * 2 * Nodes + Nodes + a);
-      }
+      stencil.seed(s, c, y, stride, offset);
       cell_nodes(stencil.phi[s], stencil.sigma[s], stencil.node[s], stencil.trust[s],
                  stencil.blended[s]);
       return s;
@@ -109,12 +125,7 @@ void TransportOperator::advection_jacobian(std::span<const double> y, const Flow
              {std::pair{left, -inverse_h}, std::pair{right, inverse_h}}) {
           const std::size_t row = cell * stride + offset[part] + a;
           for (int s = 0; s < stencil.used; ++s)
-            for (int k = 0; k < 2 * Nodes; ++k) {
-              const double value = flux.d[s * 2 * Nodes + k];
-              if (value != 0.0)
-                sink.state(row, stencil.cell[s] * stride + offset[k / Nodes] + k % Nodes,
-                           sign * value);
-            }
+            stencil.add_state(sink, row, flux, s, sign, stride, offset);
           if (face_shear) {
             if (flux.d[kShear] != 0.0)
               sink.face_shear_rate(row, static_cast<std::size_t>(j), sign * flux.d[kShear]);
@@ -148,12 +159,7 @@ void TransportOperator::diffusion_and_sources_jacobian(std::span<const double> y
     const int last = j + 1 < nz ? 2 : 1;
     for (int s = first; s <= last; ++s) {
       const std::size_t c = grid_.index(0, j + s - 1);
-      stencil.cell[s] = c;
-      const double* cell = y.data() + c * stride;
-      for (int a = 0; a < Nodes; ++a) {
-        stencil.phi[s][a] = Dual<N>::variable(cell[offset[0] + a], s * 2 * Nodes + a);
-        stencil.sigma[s][a] = Dual<N>::variable(cell[offset[1] + a], s * 2 * Nodes + Nodes + a);
-      }
+      stencil.seed(s, c, y, stride, offset);
       cell_nodes(stencil.phi[s], stencil.sigma[s], stencil.node[s], stencil.trust[s],
                  stencil.blended[s]);
       diffusivity[s] =
@@ -190,11 +196,7 @@ void TransportOperator::diffusion_and_sources_jacobian(std::span<const double> y
         const std::size_t row = stencil.cell[1] * stride + offset[part] + a;
         const Dual<N>& r = rate[part][a];
         for (int s = first; s <= last; ++s) {
-          for (int k = 0; k < 2 * Nodes; ++k) {
-            const double value = r.d[s * 2 * Nodes + k];
-            if (value != 0.0)
-              sink.state(row, stencil.cell[s] * stride + offset[k / Nodes] + k % Nodes, value);
-          }
+          stencil.add_state(sink, row, r, s, 1.0, stride, offset);
           if (r.d[kShear + s] != 0.0) sink.cell_shear_rate(row, stencil.cell[s], r.d[kShear + s]);
         }
       }

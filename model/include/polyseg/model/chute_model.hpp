@@ -76,6 +76,9 @@ class ChuteModel {
   transport::SourceStats source_stats(std::span<const double> y) const;
 
  private:
+  /// Clamped M1/M0 of cell c (Eq. 2.50); with `free_m0`, also the cell's M0 where M1/M0 is not
+  /// clamped and 0 where it is (the exact Jacobian's d(M1/M0)/d(phi, sigma) = (-M1/M0, 1)/M0).
+  double cell_mean_diameter(std::size_t c, std::span<const double> y, double* free_m0) const;
   void update_flow(std::span<const double> y) const;
   void explicit_rhs(std::span<const double> y, std::span<double> ydot) const;
   void implicit_rhs(std::span<const double> y, std::span<double> ydot) const;
@@ -96,6 +99,8 @@ class ChuteModel {
   std::unique_ptr<transport::TransportOperator> transport_;
   std::unique_ptr<FlowModel> flow_;
   mutable std::vector<double> mean_diameter_, shear_rate_, velocity_x_, pressure_, scratch_;
+  /// Per cell M0 where M1/M0 is not clamped, 0 where it is, for the Jacobian being built.
+  mutable std::vector<double> free_m0_;
 };
 
 }  // namespace polyseg::model

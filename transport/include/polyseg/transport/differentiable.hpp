@@ -112,9 +112,7 @@ class DifferentiableDiffusivity : public Diffusivity {
       constexpr int N = decltype(directions)::value;
       Dual<N> phi[pbe::kMaxNodes], xi[pbe::kMaxNodes];
       const Dual<N> d = closure().diffusivity(detail::seeded_state<N>(state, phi, xi));
-      // The operator clips D to >= 0 (and a non-finite D to 0): no slope where it clips.
-      const bool clipped = !(d.value > 0.0) || !std::isfinite(d.value);
-      for (int j = 0; j < local_input_count(state.nodes); ++j) gradient[j] = clipped ? 0.0 : d.d[j];
+      for (int j = 0; j < local_input_count(state.nodes); ++j) gradient[j] = d.d[j];
     });
   }
 

@@ -23,8 +23,8 @@ class Diffusivity {
   virtual ~Diffusivity() = default;
   virtual const ClosureInfo& info() const = 0;
   virtual double compute(const LocalState& state) const = 0;
-  /// gradient[j] = dD/d(input j) at `state`, j < 2n + 2 in the order of kMaxLocalInputs
-  /// (segregation_velocity.hpp); the diffusivity is the one of compute(), clipped there to >= 0.
+  /// gradient[j] = dD/d(input j) of compute() at `state`, j < 2n + 2 in the order of
+  /// kMaxLocalInputs (segregation_velocity.hpp).
   virtual void derivatives(const LocalState& state, double* gradient) const = 0;
   /// True when D = 0 for every state: no diffusion and no sources are computed at all.
   virtual bool identically_zero() const { return false; }
