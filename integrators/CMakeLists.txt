@@ -1,9 +1,10 @@
 # ODE integrators behind a solver-neutral interface (SUNDIALS ARKODE stays private).
 add_library(polyseg_integrators
-  src/arkode_base.cpp
+  src/sundials_base.cpp
   src/butcher_tables.cpp
   src/erk_integrator.cpp
   src/ark_integrator.cpp
+  src/bdf_integrator.cpp
   src/block_tridiagonal_solver.cpp
   src/damped_newton.cpp
   src/block_jacobian.cpp
@@ -13,6 +14,6 @@ add_library(PolySeg::integrators ALIAS polyseg_integrators)
 target_compile_features(polyseg_integrators PUBLIC cxx_std_20)
 target_compile_options(polyseg_integrators PRIVATE ${POLYSEG_WARNINGS})
 target_include_directories(polyseg_integrators PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(polyseg_integrators PRIVATE SUNDIALS::arkode_shared
+target_link_libraries(polyseg_integrators PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared
                       SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixband_shared
                       SUNDIALS::sunlinsolband_shared)

@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <utility>
 
-#include "arkode_base.hpp"
 #include "block_jacobian.hpp"
 #include "block_tridiagonal_solver.hpp"
 #include "damped_newton.hpp"
 #include "fast_kernels.hpp"
 #include "kinds.hpp"
+#include "sundials_base.hpp"
 
 namespace polyseg::integrators::detail {
 
@@ -33,14 +33,13 @@ constexpr int kExactJacobianNewtonIterations = 5;
 
 constexpr StepperApi kArkStep = POLYSEG_STEPPER_API(ARKStep);
 
-class ArkIntegrator final : public ArkodeBase {
+class ArkIntegrator final : public SundialsBase {
  public:
   ArkIntegrator(std::string name, const IntegratorSettings& settings, OdeSystem system,
                 Treatment treatment, ArkTables tables)
-      : ArkodeBase(std::move(name), settings, std::move(system), kArkStep),
+      : SundialsBase(std::move(name), settings, std::move(system), kArkStep),
         treatment_(treatment),
         tables_(tables) {}
-  ~ArkIntegrator() override { free_stepper(); }
 
  private:
   bool has_explicit() const {
@@ -50,31 +49,14 @@ class ArkIntegrator final : public ArkodeBase {
     return treatment_ == Treatment::implicit || static_cast<bool>(system_.implicit_part);
   }
 
-  /// Bandwidths of the Jacobian the Newton matrix is built from: f_I, or f_E + f_I when
-  /// every term is implicit.
-  std::pair<int, int> jacobian_band() const {
-    int lower = system_.lower_bandwidth;
-    int upper = system_.upper_bandwidth;
-    if (treatment_ == Treatment::implicit) {
-      if (system_.full_lower_bandwidth >= 0) lower = system_.full_lower_bandwidth;
-      if (system_.full_upper_bandwidth >= 0) upper = system_.full_upper_bandwidth;
-    }
-    return {lower, upper};
-  }
-
-  /// The block-tridiagonal solve is exact only when the band holds no entry outside the
-  /// neighbour blocks; dropping real couplings (a wider stencil) stalls Newton.
-  bool uses_block_solver() const {
-    const auto [lower, upper] = jacobian_band();
-    const int blocks_reach = 2 * system_.block_size - 1;
-    return system_.block_size > 0 && lower <= blocks_reach && upper <= blocks_reach;
-  }
+  bool all_terms() const { return treatment_ == Treatment::implicit; }
 
   void create_stepper(double t0) override {
-    ARKRhsFn fe = has_explicit() ? &ArkodeBase::rhs_explicit : nullptr;
+    ARKRhsFn fe = has_explicit() ? &SundialsBase::rhs_explicit : nullptr;
     ARKRhsFn fi = nullptr;
     if (has_implicit())
-      fi = treatment_ == Treatment::implicit ? &ArkodeBase::rhs_both : &ArkodeBase::rhs_implicit;
+      fi =
+          treatment_ == Treatment::implicit ? &SundialsBase::rhs_both : &SundialsBase::rhs_implicit;
     adopt(ARKStepCreate(fe, fi, t0, y_, context_));
     // Tolerances also drive the Newton convergence test of fixed-step implicit methods.
     set_tolerances();
@@ -93,24 +75,11 @@ class ArkIntegrator final : public ArkodeBase {
   }
 
   void attach_linear_solver() {
-    const auto n = static_cast<sunindextype>(system_.size);
-    const auto [lower, upper] = jacobian_band();
-    const auto ml = std::min<sunindextype>(lower, n - 1);
-    const auto mu = std::min<sunindextype>(upper, n - 1);
-    matrix_ = SUNBandMatrix(n, mu, ml, context_);
-    if (matrix_ == nullptr) throw std::runtime_error("integrator '" + name() + "': SUNBandMatrix");
-    install_fast_band_ops(matrix_);
-    if (uses_block_solver()) {
-      solver_ = make_block_tridiagonal_solver(n, system_.block_size, context_);
-    } else {
-      solver_ = SUNLinSol_Band(y_, matrix_, context_);
-    }
-    if (solver_ == nullptr)
-      throw std::runtime_error("integrator '" + name() + "': creating the linear solver failed");
+    make_newton_solvers(all_terms());
     check_flag(ARKStepSetLinearSolver(memory_, solver_, matrix_), "SetLinearSolver");
     if (system_.jacobian) {
       check_flag(ARKStepSetJacFn(memory_, &ArkIntegrator::system_jacobian), "SetJacFn");
-    } else if (uses_block_solver()) {
+    } else if (uses_block_solver(all_terms())) {
       check_flag(ARKStepSetJacFn(memory_, &ArkIntegrator::block_jacobian), "SetJacFn");
     }
     // Rebuild the Newton matrix I - gamma J (from the saved Jacobian, no new difference
@@ -132,9 +101,6 @@ class ArkIntegrator final : public ArkodeBase {
   /// fixed step cannot start the chute and the adaptive methods cut their steps on its
   /// failures (docs/stability.md, finding 2); where the full step converges it is the same.
   void attach_nonlinear_solver() {
-    nonlinear_solver_ = make_damped_newton(y_, context_);
-    if (nonlinear_solver_ == nullptr)
-      throw std::runtime_error("integrator '" + name() + "': creating the Newton solver failed");
     check_flag(ARKStepSetNonlinearSolver(memory_, nonlinear_solver_), "SetNonlinearSolver");
   }
 
@@ -147,8 +113,7 @@ class ArkIntegrator final : public ArkodeBase {
     if (ARKStepGetErrWeights(self->memory_, weights) != ARK_SUCCESS ||
         ARKStepGetCurrentStep(self->memory_, &step) != ARK_SUCCESS)
       return -1;
-    const ARKRhsFn f =
-        self->treatment_ == Treatment::implicit ? &ArkodeBase::rhs_both : &ArkodeBase::rhs_implicit;
+    const ARKRhsFn f = self->all_terms() ? &SundialsBase::rhs_both : &SundialsBase::rhs_implicit;
     return block_tridiagonal_dq_jacobian(f, user_data, t, y, fy, jacobian, weights, step,
                                          self->system_.block_size, work_y, work_f);
   }
@@ -157,7 +122,7 @@ class ArkIntegrator final : public ArkodeBase {
   static int system_jacobian(double t, N_Vector y, N_Vector, SUNMatrix jacobian, void* user_data,
                              N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<ArkIntegrator*>(user_data);
-    return self->evaluate_jacobian(t, y, jacobian, self->treatment_ == Treatment::implicit);
+    return self->evaluate_jacobian(t, y, jacobian, self->all_terms());
   }
 
   void set_tables(bool explicit_terms, bool implicit_terms) {
@@ -179,17 +144,8 @@ class ArkIntegrator final : public ArkodeBase {
     check_flag(flag, "SetTables");
   }
 
-  void free_solvers() override {
-    if (solver_ != nullptr) SUNLinSolFree(solver_);
-    if (matrix_ != nullptr) SUNMatDestroy(matrix_);
-    if (nonlinear_solver_ != nullptr) SUNNonlinSolFree(nonlinear_solver_);
-    solver_ = nullptr;
-    matrix_ = nullptr;
-    nonlinear_solver_ = nullptr;
-  }
-
   IntegratorStats stepper_stats() const override {
-    IntegratorStats s = ArkodeBase::stepper_stats();
+    IntegratorStats s = SundialsBase::stepper_stats();
     if (solver_ != nullptr) {
       ARKStepGetNumJacEvals(memory_, &s.jacobian_evals);
       ARKStepGetNumNonlinSolvIters(memory_, &s.nonlinear_iterations);
@@ -201,9 +157,6 @@ class ArkIntegrator final : public ArkodeBase {
 
   Treatment treatment_;
   ArkTables tables_;
-  SUNMatrix matrix_ = nullptr;
-  SUNLinearSolver solver_ = nullptr;
-  SUNNonlinearSolver nonlinear_solver_ = nullptr;
 };
 
 }  // namespace

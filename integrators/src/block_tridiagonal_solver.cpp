@@ -49,22 +49,23 @@ auto with_block_size(int b, Body body) {
 }
 
 /// Factors of the block Thomas algorithm, row-major b x b blocks per block row i, with
-/// D'_i = D_i - A_i G_{i-1} the reduced diagonal block:
-///  inverse[i]: D'_i^{-1};  lower[i]: D'_i^{-1} A_i (A_i couples block i to block i-1);
-///  gain[i]:    G_i = D'_i^{-1} C_i (C_i couples block i to block i+1).
-/// The solve is then three block products per block row and no division.
+/// D'_i = D_i - A_i G_{i-1} the reduced diagonal block (A_i couples block i to block i-1,
+/// C_i block i to block i+1):
+///  factors[i], pivots[i]: the LU of D'_i (partial pivoting, as LAPACK's getrf);
+///  lower[i]: A_i, copied out of the band;  gain[i]: G_i = D'_i^{-1} C_i.
+/// Setup costs b^3 / 3 (LU) + 2 b^3 (A G and G) multiply-adds per block; no inverse is
+/// formed, the solve substitutes with the LU (3 b^2 per block, as products with inverses).
 struct BlockTridiagonal {
   long blocks = 0;
   int b = 0;
-  std::vector<double> inverse, lower, gain;
-  std::vector<double> reduced, coupling;  // one block each: D'_i (factorised), A_i or C_i
+  std::vector<double> factors, lower, gain;
   std::vector<int> pivots;
-  std::vector<double> work;  // one block column
 
   double* block(std::vector<double>& v, long i) { return v.data() + i * b * b; }
+  int* pivots_of(long i) { return pivots.data() + i * b; }
 
-  /// In-place LU with partial pivoting (whole-row swaps, as LAPACK's getrf) of the n x n
-  /// block m; false if singular.
+  /// In-place LU with partial pivoting (whole-row swaps) of the n x n block m; false if
+  /// singular.
   template <int B>
   bool factor(double* m, int* pivot) const {
     const int n = B > 0 ? B : b;
@@ -86,28 +87,27 @@ struct BlockTridiagonal {
     return true;
   }
 
-  /// x <- (PLU)^{-1} x; all row swaps come before the forward substitution.
-  template <int B>
+  /// x <- (PLU)^{-1} x for `columns` right-hand sides stored as the rows of x (row-major
+  /// n x columns): the updates run along the contiguous rows.
+  template <int B, int Columns>
   void lu_solve(const double* m, const int* pivot, double* x) const {
     const int n = B > 0 ? B : b;
+    const int w = Columns > 0 ? Columns : n;
     for (int k = 0; k < n; ++k)
-      if (pivot[k] != k) std::swap(x[k], x[pivot[k]]);
+      if (pivot[k] != k)
+        for (int c = 0; c < w; ++c) std::swap(x[k * w + c], x[pivot[k] * w + c]);
     for (int k = 0; k < n; ++k)
-      for (int r = k + 1; r < n; ++r) x[r] -= m[r * n + k] * x[k];
+      for (int r = k + 1; r < n; ++r) {
+        const double l = m[r * n + k];
+        for (int c = 0; c < w; ++c) x[r * w + c] -= l * x[k * w + c];
+      }
     for (int k = n - 1; k >= 0; --k) {
-      for (int c = k + 1; c < n; ++c) x[k] -= m[k * n + c] * x[c];
-      x[k] /= m[k * n + k];
-    }
-  }
-
-  /// out = D'^{-1} coupling, column by column, with the factorised D' in `reduced`.
-  template <int B>
-  void solve_block(const double* coupling_block, double* out) {
-    const int n = B > 0 ? B : b;
-    for (int c = 0; c < n; ++c) {
-      for (int r = 0; r < n; ++r) work[r] = coupling_block[r * n + c];
-      lu_solve<B>(reduced.data(), pivots.data(), work.data());
-      for (int r = 0; r < n; ++r) out[r * n + c] = work[r];
+      for (int j = k + 1; j < n; ++j) {
+        const double u = m[k * n + j];
+        for (int c = 0; c < w; ++c) x[k * w + c] -= u * x[j * w + c];
+      }
+      const double inverse_pivot = 1.0 / m[k * n + k];
+      for (int c = 0; c < w; ++c) x[k * w + c] *= inverse_pivot;
     }
   }
 
@@ -130,12 +130,12 @@ struct BlockTridiagonal {
     const int n = B > 0 ? B : b;
     double* const* columns = SUNBandMatrix_Cols(a);
     const long stored_upper = SUNBandMatrix_StoredUpperBandwidth(a);
-    double* d = reduced.data();
-    double* coupling_block = coupling.data();
     for (long i = 0; i < blocks; ++i) {
+      double* d = block(factors, i);
       read_block<B>(columns, stored_upper, i, 0, d);
       if (i > 0) {
         const double* g = block(gain, i - 1);
+        double* coupling_block = block(lower, i);
         read_block<B>(columns, stored_upper, i, -1, coupling_block);
         for (int r = 0; r < n; ++r)
           for (int k = 0; k < n; ++k) {
@@ -143,15 +143,11 @@ struct BlockTridiagonal {
             for (int c = 0; c < n; ++c) d[r * n + c] -= ark * g[k * n + c];
           }
       }
-      if (!factor<B>(d, pivots.data())) return SUNLS_LUFACT_FAIL;
-      if (i > 0) solve_block<B>(coupling_block, block(lower, i));
-      double* inv = block(inverse, i);
-      for (int r = 0; r < n; ++r)
-        for (int c = 0; c < n; ++c) coupling_block[r * n + c] = r == c ? 1.0 : 0.0;
-      solve_block<B>(coupling_block, inv);
+      if (!factor<B>(d, pivots_of(i))) return SUNLS_LUFACT_FAIL;
       if (i + 1 < blocks) {
-        read_block<B>(columns, stored_upper, i, 1, coupling_block);
-        solve_block<B>(coupling_block, block(gain, i));
+        double* g = block(gain, i);
+        read_block<B>(columns, stored_upper, i, 1, g);
+        lu_solve<B, B>(d, pivots_of(i), g);
       }
     }
     return SUNLS_SUCCESS;
@@ -164,12 +160,10 @@ struct BlockTridiagonal {
   template <int B>
   void solve_fixed(double* x) {
     const int n = B > 0 ? B : b;
-    double* t = work.data();
     for (long i = 0; i < blocks; ++i) {
       double* xi = x + i * n;
-      for (int r = 0; r < n; ++r) t[r] = xi[r];
-      multiply<B, false>(block(inverse, i), t, xi, n);
       if (i > 0) multiply<B, true>(block(lower, i), xi - n, xi, n);
+      lu_solve<B, 1>(block(factors, i), pivots_of(i), xi);
     }
     for (long i = blocks - 2; i >= 0; --i) {
       double* xi = x + i * n;
@@ -227,14 +221,10 @@ SUNLinearSolver make_block_tridiagonal_solver(long size, int block_size, SUNCont
   data->blocks = size / block_size;
   data->b = block_size;
   const auto entries = static_cast<std::size_t>(size) * block_size;
-  data->inverse.resize(entries);
+  data->factors.resize(entries);
   data->lower.resize(entries);
   data->gain.resize(entries);
-  const auto block_entries = static_cast<std::size_t>(block_size) * block_size;
-  data->reduced.resize(block_entries);
-  data->coupling.resize(block_entries);
-  data->pivots.resize(static_cast<std::size_t>(block_size));
-  data->work.resize(static_cast<std::size_t>(block_size));
+  data->pivots.resize(static_cast<std::size_t>(size));
   s->content = data;
   s->ops->gettype = get_type;
   s->ops->getid = get_id;

@@ -1,8 +1,8 @@
 // ERKStep-based integrators: every term explicit.
 #include <arkode/arkode_erkstep.h>
 
-#include "arkode_base.hpp"
 #include "kinds.hpp"
+#include "sundials_base.hpp"
 
 namespace polyseg::integrators::detail {
 
@@ -10,15 +10,15 @@ namespace {
 
 constexpr StepperApi kErkStep = POLYSEG_STEPPER_API(ERKStep);
 
-class ErkIntegrator final : public ArkodeBase {
+class ErkIntegrator final : public SundialsBase {
  public:
   ErkIntegrator(std::string name, const IntegratorSettings& settings, OdeSystem system,
                 TableFactory table)
-      : ArkodeBase(std::move(name), settings, std::move(system), kErkStep), table_(table) {}
+      : SundialsBase(std::move(name), settings, std::move(system), kErkStep), table_(table) {}
 
  private:
   void create_stepper(double t0) override {
-    adopt(ERKStepCreate(&ArkodeBase::rhs_both, t0, y_, context_));
+    adopt(ERKStepCreate(&SundialsBase::rhs_both, t0, y_, context_));
     if (table_ != nullptr) {
       ARKodeButcherTable table = table_();
       const int flag = ERKStepSetTable(memory_, table);

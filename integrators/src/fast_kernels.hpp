@@ -15,7 +15,7 @@ namespace polyseg::integrators::detail {
 
 /// Replaces the element-wise, reduction and fused ops of serial vector v (and its clones).
 void install_fast_vector_ops(N_Vector v);
-/// Replaces zero, copy and scaleaddi of band matrix m.
+/// Replaces clone, zero, copy and scaleaddi of band matrix m (clones get them too).
 void install_fast_band_ops(SUNMatrix m);
 
 }  // namespace polyseg::integrators::detail

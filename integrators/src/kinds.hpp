@@ -36,4 +36,8 @@ struct ArkTables {
 std::unique_ptr<Integrator> make_ark(std::string name, const IntegratorSettings& settings,
                                      OdeSystem system, Treatment treatment, ArkTables tables);
 
+/// CVODE: variable-order BDF, every term implicit.
+std::unique_ptr<Integrator> make_bdf(std::string name, const IntegratorSettings& settings,
+                                     OdeSystem system);
+
 }  // namespace polyseg::integrators::detail

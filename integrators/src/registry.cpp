@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <functional>
 
-#include "arkode_base.hpp"
 #include "butcher_tables.hpp"
 #include "kinds.hpp"
+#include "sundials_base.hpp"
 
 namespace polyseg::integrators {
 
@@ -61,6 +61,11 @@ const std::vector<Entry>& registry() {
          return detail::make_ark("implicit", s, std::move(o), Treatment::implicit,
                                  ArkTables{0, nullptr, &detail::esdirk436_table, 4});
        }},
+      {{"bdf",
+        "CVODE, adaptive variable-order BDF 1-5 (one Newton solve a step, Newton matrix reused "
+        "over steps); all terms implicit",
+        false, true, 5},
+       [](const auto& s, OdeSystem o) { return detail::make_bdf("bdf", s, std::move(o)); }},
       {{"explicit-euler", "ERKStep, fixed-step forward Euler; all terms explicit", true, false, 1},
        [](const auto& s, OdeSystem o) {
          return detail::make_erk("explicit-euler", s, std::move(o), &detail::forward_euler_table);

@@ -16,6 +16,30 @@ void append_shortest(std::string& text, double value) {
   text.append(buffer, result.ptr);
 }
 
+void append_base64(std::string& text, const void* bytes, std::size_t size) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* in = static_cast<const unsigned char*>(bytes);
+  std::size_t at = text.size();
+  text.resize(at + 4 * ((size + 2) / 3));
+  std::size_t i = 0;
+  for (; i + 3 <= size; i += 3) {
+    const unsigned triple = (unsigned{in[i]} << 16) | (unsigned{in[i + 1]} << 8) | in[i + 2];
+    text[at++] = kAlphabet[(triple >> 18) & 63];
+    text[at++] = kAlphabet[(triple >> 12) & 63];
+    text[at++] = kAlphabet[(triple >> 6) & 63];
+    text[at++] = kAlphabet[triple & 63];
+  }
+  if (i < size) {
+    const bool two = i + 1 < size;
+    const unsigned triple = (unsigned{in[i]} << 16) | (two ? unsigned{in[i + 1]} << 8 : 0u);
+    text[at++] = kAlphabet[(triple >> 18) & 63];
+    text[at++] = kAlphabet[(triple >> 12) & 63];
+    text[at++] = two ? kAlphabet[(triple >> 6) & 63] : '=';
+    text[at++] = '=';
+  }
+}
+
 bool parse_double(std::string_view text, double& value) {
   while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
   while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r'))

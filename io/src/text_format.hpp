@@ -1,5 +1,7 @@
 #pragma once
-// Internal helpers of the writers: number formatting, name checks, atomic file replacement.
+// Internal helpers of the writers: number formatting and base64, name checks, atomic file
+// replacement.
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -8,6 +10,9 @@ namespace polyseg::io::detail {
 
 /// Appends the shortest decimal form of a finite double that reads back exactly.
 void append_shortest(std::string& text, double value);
+
+/// Appends the base64 encoding (RFC 4648, padded) of `size` bytes.
+void append_base64(std::string& text, const void* bytes, std::size_t size);
 
 /// Parses a whole string as a double; false if it is not one.
 bool parse_double(std::string_view text, double& value);

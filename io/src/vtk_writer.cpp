@@ -1,6 +1,8 @@
 #include "polyseg/io/vtk_writer.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -26,26 +28,25 @@ void check_faces(const std::vector<double>& faces, const char* name) {
   }
 }
 
+/// VTK's inline binary format: base64 of a UInt64 byte count, then base64 of the values in
+/// the machine's byte order (the file's byte_order). Exact, and about 40 times cheaper to write
+/// than the shortest decimal text of every value, which was a third of a run's output time.
 void append_array(std::string& xml, const std::string& name, std::span<const double> values,
                   const char* indent) {
   xml += indent;
   xml += "<DataArray type=\"Float64\" Name=\"" + detail::xml_escape(name) +
-         "\" NumberOfComponents=\"1\" format=\"ascii\">\n";
+         "\" NumberOfComponents=\"1\" format=\"binary\">\n";
   xml += indent;
-  constexpr std::size_t kValuesPerLine = 8;
-  for (std::size_t v = 0; v < values.size(); ++v) {
-    if (v > 0 && v % kValuesPerLine == 0) {
-      xml += '\n';
-      xml += indent;
-    } else if (v > 0) {
-      xml += ' ';
-    }
-    detail::append_shortest(xml, values[v]);
-  }
+  const std::uint64_t bytes = values.size() * sizeof(double);
+  detail::append_base64(xml, &bytes, sizeof bytes);
+  detail::append_base64(xml, values.data(), bytes);
   xml += "\n";
   xml += indent;
   xml += "</DataArray>\n";
 }
+
+constexpr const char* kByteOrder =
+    std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
 
 std::string extent(const RectilinearGrid& grid) {
   return "0 " + std::to_string(grid.nx()) + " 0 1 0 " + std::to_string(grid.nz());
@@ -105,7 +106,9 @@ void write_vtr(const std::filesystem::path& file, const RectilinearGrid& grid,
     throw OutputError("VTK '" + file.string() + "': the time must be finite");
   check_fields(file, grid, fields);
   std::string xml = "<?xml version=\"1.0\"?>\n";
-  xml += "<VTKFile type=\"RectilinearGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n";
+  xml += "<VTKFile type=\"RectilinearGrid\" version=\"1.0\" byte_order=\"";
+  xml += kByteOrder;
+  xml += "\" header_type=\"UInt64\">\n";
   xml += "  <RectilinearGrid WholeExtent=\"" + extent(grid) + "\">\n";
   xml += "    <FieldData>\n";
   const double times[] = {time};
@@ -134,7 +137,7 @@ PvdCollection::PvdCollection(std::filesystem::path directory, std::string basena
   if (basename_.empty() || basename_.find_first_of("/\\\"<>&") != std::string::npos)
     throw OutputError("PVD basename '" + basename_ +
                       "' must be non-empty without '/', '\\', '\"', '<', '>' or '&'");
-  write_collection();
+  flush();
 }
 
 PvdCollection PvdCollection::resume(std::filesystem::path directory, std::string basename,
@@ -161,7 +164,7 @@ PvdCollection PvdCollection::resume(std::filesystem::path directory, std::string
   PvdCollection collection(std::move(directory), std::move(basename));
   collection.entries_ = std::move(kept);
   collection.next_index_ = next_index;
-  collection.write_collection();
+  collection.flush();
   return collection;
 }
 
@@ -184,11 +187,10 @@ std::filesystem::path PvdCollection::write_step(double time, const RectilinearGr
   write_vtr(file, grid, fields, time);
   entries_.push_back({time, name});
   ++next_index_;
-  write_collection();
   return file;
 }
 
-void PvdCollection::write_collection() const {
+void PvdCollection::flush() const {
   std::string xml = "<?xml version=\"1.0\"?>\n";
   xml += "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
   xml += "  <Collection>\n";

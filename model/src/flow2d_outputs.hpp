@@ -24,6 +24,10 @@ class Flow2dOutputs {
   /// Throws io::OutputError for a non-finite value, naming it: nothing of that time is
   /// then written, and the files before stay valid.
   void write(const rheology::flow2d::Flow2d& flow, long index, const FarField& far);
+  /// Lists the VTK steps written so far in the .pvd: at checkpoints and at the end.
+  void flush() const {
+    if (vtk_) vtk_->flush();
+  }
 
  private:
   void write_series(const rheology::flow2d::Flow2d& flow, const FarField& far);

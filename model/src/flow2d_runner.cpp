@@ -328,11 +328,14 @@ Flow2dRunSummary run_flow2d_scene(const RunOptions& options) {
       break;
     }
     last_good = checkpoint_of(solver_bytes(flow));
-    if (checkpoint_every > 0 && (index % checkpoint_every == 0 || index == last_index))
+    if (checkpoint_every > 0 && (index % checkpoint_every == 0 || index == last_index)) {
       write_checkpoint(checkpoint_file, last_good);
+      outputs.flush();
+    }
     progress.update(flow.time(), static_cast<long>(flow.diagnostics().steps));
   }
   progress.finish();
+  outputs.flush();
   if (!failure.empty()) {
     std::istringstream in(last_good.solver_state, std::ios::binary);
     flow.load_checkpoint(in);

@@ -69,6 +69,11 @@ class RunOutputs {
     if (vtk_) write_vtk(time);
   }
 
+  /// Lists the VTK steps written so far in the .pvd: at checkpoints and at the end.
+  void flush() const {
+    if (vtk_) vtk_->flush();
+  }
+
   int reduced_layer_inversions() const { return reduced_layer_inversions_; }
 
  private:
@@ -241,6 +246,7 @@ void write_summary(const RunSummary& summary, const fs::path& file, const std::s
   out["rhs_implicit"] = summary.counters.integrator.implicit_rhs_evals;
   out["jacobian_evals"] = summary.counters.integrator.jacobian_evals;
   out["nonlinear_iterations"] = summary.counters.integrator.nonlinear_iterations;
+  out["linear_setups"] = summary.counters.integrator.linear_setups;
   out["error_test_failures"] = summary.counters.integrator.error_test_failures;
   out["convergence_failures"] = summary.counters.integrator.convergence_failures;
   out["m0_relative_drift"] = summary.m0_relative_drift;
@@ -403,6 +409,7 @@ RunSummary run_scene(const RunOptions& options) {
       write_checkpoint(
           checkpoint_file,
           {fingerprint, time, index, summary.steps, summary.clipped_values, y, counters(), {}});
+      outputs.flush();
       start_integrator(time);
     }
     progress.update(time, summary.steps);
@@ -411,6 +418,7 @@ RunSummary run_scene(const RunOptions& options) {
                             {},          counters(), {}};
   }
   progress.finish();
+  outputs.flush();
   summary.end_time = time;
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

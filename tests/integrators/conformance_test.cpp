@@ -248,7 +248,7 @@ TEST_P(EveryIntegrator, DenseOutputLeavesTheStepsAloneAndFollowsTheSolution) {
   uninterrupted->advance(1.0, reference);
   if (info.fixed_step) return;
   // The steps land on the stop time only, apart from the outputs within the first 3 steps
-  // (the interpolant's warm-up, arkode_base.cpp), each of which may cost a step: far fewer
+  // (the interpolant's warm-up, sundials_base.cpp), each of which may cost a step: far fewer
   // than the 40 one step per output would add.
   EXPECT_LE(interpolated->stats().steps, uninterrupted->stats().steps + 6);
   EXPECT_NEAR(y[0], reference[0], 1e-5);
@@ -258,9 +258,11 @@ TEST_P(EveryIntegrator, DenseOutputLeavesTheStepsAloneAndFollowsTheSolution) {
 TEST_P(EveryIntegrator, AnInitialStepIsTheFirstStepTried) {
   const IntegratorInfo info = info_of(GetParam());
   if (info.fixed_step) return;
-  // Local error of a 0.01 step on y' = -y: ~1e-12 for the embedded pairs, far inside 1e-6.
+  // Local error of a 0.01 step on y' = -y: ~1e-12 for the embedded pairs, ~5e-5 for the
+  // first-order start of the BDF: inside 1e-3.
   IntegratorSettings settings;
   settings.method = info.name;
+  settings.relative_tolerance = 1e-3;
   settings.initial_step = 0.01;
   std::vector<double> y = {1.0};
   auto integrator = started_decay(settings, y);

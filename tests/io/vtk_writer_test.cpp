@@ -1,13 +1,16 @@
 // VTK writers: a .vtr reads back (extent, coordinates, named cell fields in VTK order, time),
-// the .pvd is a valid collection after every step and after a refused step, resume() for
-// restarts, NaN/Inf and bad grids are refused.
+// the .pvd is a valid collection of the steps of its last flush, also after a refused step,
+// resume() for restarts, NaN/Inf and bad grids are refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mini_xml.hpp"
@@ -22,11 +25,48 @@ using Vtk = testing::ScratchDirectory;
 using testing::parse_xml;
 using testing::XmlElement;
 
-std::vector<double> numbers(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string token;
-  while (stream >> token) values.push_back(std::strtod(token.c_str(), nullptr));
+/// Bytes of one padded base64 block (RFC 4648), written here independently of the writer.
+std::vector<unsigned char> base64_decode(std::string_view text) {
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::vector<unsigned char> bytes;
+  EXPECT_EQ(text.size() % 4, 0u) << "base64 comes in groups of four characters";
+  for (std::size_t at = 0; at + 4 <= text.size(); at += 4) {
+    unsigned group = 0;
+    int padding = 0;
+    for (std::size_t c = 0; c < 4; ++c) {
+      group <<= 6;
+      if (text[at + c] == '=') {
+        ++padding;
+      } else {
+        const std::size_t digit = alphabet.find(text[at + c]);
+        EXPECT_NE(digit, std::string::npos) << "not base64: " << text[at + c];
+        group |= static_cast<unsigned>(digit);
+      }
+    }
+    for (int b = 0; b < 3 - padding; ++b)
+      bytes.push_back(static_cast<unsigned char>((group >> (16 - 8 * b)) & 0xFF));
+  }
+  return bytes;
+}
+
+/// The doubles of a VTK inline binary array with header_type UInt64: a separately encoded
+/// (hence padded, 12-character) block with the byte count, then the values' block.
+std::vector<double> numbers(const std::string& element_text) {
+  std::string text;
+  for (char c : element_text)
+    if (c != ' ' && c != '\n') text += c;
+  if (text.size() < 12) {
+    ADD_FAILURE() << "no binary header in '" << text << "'";
+    return {};
+  }
+  const std::vector<unsigned char> header = base64_decode(std::string_view(text).substr(0, 12));
+  std::uint64_t count = 0;
+  EXPECT_EQ(header.size(), sizeof count);
+  std::memcpy(&count, header.data(), sizeof count);
+  const std::vector<unsigned char> data = base64_decode(std::string_view(text).substr(12));
+  EXPECT_EQ(data.size(), count) << "the header counts the bytes of the values";
+  std::vector<double> values(data.size() / sizeof(double));
+  std::memcpy(values.data(), data.data(), values.size() * sizeof(double));
   return values;
 }
 
@@ -54,6 +94,8 @@ TEST_F(Vtk, VtrReadsBack) {
   const auto root = parse_xml(read(file));
   EXPECT_EQ(root->name, "VTKFile");
   EXPECT_EQ(root->attributes.at("type"), "RectilinearGrid");
+  EXPECT_EQ(root->attributes.at("byte_order"), "LittleEndian");  // the test machines' order
+  EXPECT_EQ(root->attributes.at("header_type"), "UInt64");
   const XmlElement* rectilinear = root->child("RectilinearGrid");
   ASSERT_NE(rectilinear, nullptr);
   EXPECT_EQ(rectilinear->attributes.at("WholeExtent"), "0 3 0 1 0 4");
@@ -126,7 +168,7 @@ void expect_valid_collection(const std::filesystem::path& pvd, const std::vector
   }
 }
 
-TEST_F(Vtk, CollectionIsValidAfterEveryStep) {
+TEST_F(Vtk, CollectionIsValidAndListsTheStepsOfTheLastFlush) {
   const RectilinearGrid grid = grid_3x4();
   PvdCollection series(directory_ / "vtk", "chute");
   expect_valid_collection(series.collection_file(), {});
@@ -136,14 +178,23 @@ TEST_F(Vtk, CollectionIsValidAfterEveryStep) {
     std::vector<double> u(12, t);
     const auto written = series.write_step(t, grid, std::vector<CellField>{{"u", u}});
     EXPECT_EQ(written.filename().string(), "chute_00000" + std::to_string(step) + ".vtr");
+    EXPECT_TRUE(std::filesystem::exists(written));
+    if (step == 1) {
+      // Between flushes the collection stays the valid one of the last flush.
+      expect_valid_collection(series.collection_file(), {});
+      series.flush();
+    }
     times.push_back(t);
-    expect_valid_collection(series.collection_file(), times);
+    if (step == 1) expect_valid_collection(series.collection_file(), times);
   }
+  series.flush();
+  expect_valid_collection(series.collection_file(), times);
   // A refused step (time going back, or a NaN) leaves the collection as it was.
   std::vector<double> u(12, 1.0);
   EXPECT_THROW(series.write_step(0.3, grid, std::vector<CellField>{{"u", u}}), OutputError);
   u[0] = std::nan("");
   EXPECT_THROW(series.write_step(0.5, grid, std::vector<CellField>{{"u", u}}), OutputError);
+  series.flush();
   expect_valid_collection(series.collection_file(), times);
   EXPECT_FALSE(std::filesystem::exists(series.collection_file().string() + ".tmp"));
 }
@@ -154,11 +205,13 @@ TEST_F(Vtk, ResumeContinuesTheSeries) {
   {
     PvdCollection series(directory_, "chute");
     for (double t : {0.0, 1.0, 2.0}) series.write_step(t, grid, std::vector<CellField>{{"u", u}});
+    series.flush();
   }
   PvdCollection resumed = PvdCollection::resume(directory_, "chute", 1.0);
   expect_valid_collection(resumed.collection_file(), {0.0, 1.0});
   const auto next = resumed.write_step(1.5, grid, std::vector<CellField>{{"u", u}});
   EXPECT_EQ(next.filename().string(), "chute_000002.vtr");  // replaces the dropped step
+  resumed.flush();
   expect_valid_collection(resumed.collection_file(), {0.0, 1.0, 1.5});
   EXPECT_THROW((void)PvdCollection::resume(directory_, "missing", 1.0), OutputError);
 }

@@ -5,10 +5,13 @@
 // Geometry: x along the slope (nx cells), z normal to the bed (nz cells), y one cell of
 // thickness `y_thickness` (VTK needs a 3D cell). Face coordinates are given, strictly
 // increasing. A cell field holds nx * nz values, cell (i, k) at index i + nx * k (x fastest,
-// VTK's own cell order). Files are ASCII XML with numbers that read back to the same double.
-// Every file is written to a temporary name and renamed into place, so a reader (or a crash)
-// never sees a half-written .vtr or .pvd; the .pvd is rewritten after each step and is always
-// a complete, valid collection. NaN/Inf values are refused (OutputError naming field and cell).
+// VTK's own cell order). Files are XML with the values in VTK's inline binary format (base64
+// of the doubles: exact, and far cheaper to write than decimal text). Every file is written to a
+// temporary name and renamed into place, so a reader (or a crash) never sees a half-written
+// .vtr or .pvd. The .pvd is rewritten by flush() (the runners call it at every checkpoint and
+// at the end of a run), so it always is a complete, valid collection of the steps a restart
+// from the last checkpoint keeps. NaN/Inf values are refused (OutputError naming field and
+// cell).
 #include <filesystem>
 #include <span>
 #include <string>
@@ -55,17 +58,19 @@ class PvdCollection {
   static PvdCollection resume(std::filesystem::path directory, std::string basename,
                               double keep_through);
 
-  /// Writes the next step (time must exceed the last one) and rewrites the .pvd.
+  /// Writes the next step (time must exceed the last one) and lists it for the next flush().
   /// Returns the path of the .vtr written.
   std::filesystem::path write_step(double time, const RectilinearGrid& grid,
                                    std::span<const CellField> fields);
+
+  /// Rewrites the .pvd with every step written so far. Rewriting it after every step cost a
+  /// replacement of the file per output (on ext4 a forced write-back of the new file).
+  void flush() const;
 
   [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
   [[nodiscard]] std::filesystem::path collection_file() const;
 
  private:
-  void write_collection() const;
-
   std::filesystem::path directory_;
   std::string basename_;
   std::vector<Entry> entries_;

@@ -1,8 +1,11 @@
-#include "arkode_base.hpp"
+#include "sundials_base.hpp"
 
+#include "block_tridiagonal_solver.hpp"
+#include "damped_newton.hpp"
 #include "fast_kernels.hpp"
 
 #include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_band.h>
 #include <sunmatrix/sunmatrix_band.h>
 
 #include <algorithm>
@@ -108,8 +111,8 @@ void validate_common(const IntegratorSettings& settings, const OdeSystem& system
                                 std::to_string(settings.max_steps) + ")");
 }
 
-ArkodeBase::ArkodeBase(std::string name, const IntegratorSettings& settings, OdeSystem system,
-                       const StepperApi& api)
+SundialsBase::SundialsBase(std::string name, const IntegratorSettings& settings, OdeSystem system,
+                           const StepperApi& api)
     : settings_(settings),
       system_(std::move(system)),
       api_(api),
@@ -133,15 +136,14 @@ ArkodeBase::ArkodeBase(std::string name, const IntegratorSettings& settings, Ode
   install_fast_vector_ops(dense_);
 }
 
-ArkodeBase::~ArkodeBase() {
-  // A derived class with solver objects has freed the stepper already (free_stepper()).
-  if (memory_ != nullptr) api_.free(&memory_);
+SundialsBase::~SundialsBase() {
+  free_stepper();
   if (y_ != nullptr) N_VDestroy(y_);
   if (dense_ != nullptr) N_VDestroy(dense_);
   if (context_ != nullptr) SUNContext_Free(&context_);
 }
 
-void ArkodeBase::check_flag(int flag, const char* call) const {
+void SundialsBase::check_flag(int flag, const char* call) const {
   if (flag < 0) {
     throw std::logic_error("integrator '" + name_ + "': " + api_.prefix + call +
                            " failed with flag " + flag_name(flag) +
@@ -149,27 +151,29 @@ void ArkodeBase::check_flag(int flag, const char* call) const {
   }
 }
 
-std::string ArkodeBase::flag_name(int flag) const {
+std::string SundialsBase::flag_name(int flag) const {
   char* text = api_.get_return_flag_name(flag);
   std::string result = text != nullptr ? text : "unknown flag";
   std::free(text);
   return result;
 }
 
-void ArkodeBase::adopt(void* memory) {
+void SundialsBase::adopt(void* memory) {
   if (memory == nullptr)
     throw std::runtime_error("integrator '" + name_ + "': " + api_.prefix + "Create");
   memory_ = memory;
-  check_flag(api_.set_err_handler_fn(memory_, &ArkodeBase::error_handler, this), "SetErrHandlerFn");
+  check_flag(api_.set_err_handler_fn(memory_, &SundialsBase::error_handler, this),
+             "SetErrHandlerFn");
   check_flag(api_.set_user_data(memory_, this), "SetUserData");
   // SUNDIALS 6.4's Hermite interpolant needs f(y_n+1), which it takes from the last stage
   // of any table with c_s = 1 even when that stage is not y_n+1 (all ARK pairs); the
   // Lagrange interpolant needs no right-hand side.
-  check_flag(api_.set_interpolant_type(memory_, ARK_INTERP_LAGRANGE), "SetInterpolantType");
+  if (api_.set_interpolant_type != nullptr)
+    check_flag(api_.set_interpolant_type(memory_, ARK_INTERP_LAGRANGE), "SetInterpolantType");
   check_flag(api_.set_max_num_steps(memory_, settings_.max_steps), "SetMaxNumSteps");
 }
 
-void ArkodeBase::set_tolerances() {
+void SundialsBase::set_tolerances() {
   int flag = 0;
   if (settings_.absolute_tolerances.empty()) {
     flag = api_.ss_tolerances(memory_, settings_.relative_tolerance, settings_.absolute_tolerance);
@@ -184,7 +188,7 @@ void ArkodeBase::set_tolerances() {
   check_flag(flag, "SVtolerances");
 }
 
-void ArkodeBase::set_step_limits() {
+void SundialsBase::set_step_limits() {
   if (adaptive()) {
     if (settings_.max_step > 0.0)
       check_flag(api_.set_max_step(memory_, settings_.max_step), "SetMaxStep");
@@ -195,13 +199,55 @@ void ArkodeBase::set_step_limits() {
   }
 }
 
-void ArkodeBase::free_stepper() {
+std::pair<int, int> SundialsBase::jacobian_band(bool all_terms) const {
+  int lower = system_.lower_bandwidth;
+  int upper = system_.upper_bandwidth;
+  if (all_terms) {
+    if (system_.full_lower_bandwidth >= 0) lower = system_.full_lower_bandwidth;
+    if (system_.full_upper_bandwidth >= 0) upper = system_.full_upper_bandwidth;
+  }
+  return {lower, upper};
+}
+
+bool SundialsBase::uses_block_solver(bool all_terms) const {
+  const auto [lower, upper] = jacobian_band(all_terms);
+  const int blocks_reach = 2 * system_.block_size - 1;
+  return system_.block_size > 0 && lower <= blocks_reach && upper <= blocks_reach;
+}
+
+void SundialsBase::make_newton_solvers(bool all_terms) {
+  const auto n = static_cast<sunindextype>(system_.size);
+  const auto [lower, upper] = jacobian_band(all_terms);
+  matrix_ = SUNBandMatrix(n, std::min<sunindextype>(upper, n - 1),
+                          std::min<sunindextype>(lower, n - 1), context_);
+  if (matrix_ == nullptr) throw std::runtime_error("integrator '" + name_ + "': SUNBandMatrix");
+  install_fast_band_ops(matrix_);
+  solver_ = uses_block_solver(all_terms)
+                ? make_block_tridiagonal_solver(n, system_.block_size, context_)
+                : SUNLinSol_Band(y_, matrix_, context_);
+  if (solver_ == nullptr)
+    throw std::runtime_error("integrator '" + name_ + "': creating the linear solver failed");
+  nonlinear_solver_ = make_damped_newton(y_, context_);
+  if (nonlinear_solver_ == nullptr)
+    throw std::runtime_error("integrator '" + name_ + "': creating the Newton solver failed");
+}
+
+void SundialsBase::free_solvers() {
+  if (solver_ != nullptr) SUNLinSolFree(solver_);
+  if (matrix_ != nullptr) SUNMatDestroy(matrix_);
+  if (nonlinear_solver_ != nullptr) SUNNonlinSolFree(nonlinear_solver_);
+  solver_ = nullptr;
+  matrix_ = nullptr;
+  nonlinear_solver_ = nullptr;
+}
+
+void SundialsBase::free_stepper() {
   if (memory_ != nullptr) api_.free(&memory_);
   memory_ = nullptr;
   free_solvers();
 }
 
-IntegratorStats ArkodeBase::stepper_stats() const {
+IntegratorStats SundialsBase::stepper_stats() const {
   IntegratorStats s;
   api_.get_num_steps(memory_, &s.steps);
   api_.get_num_err_test_fails(memory_, &s.error_test_failures);
@@ -210,7 +256,7 @@ IntegratorStats ArkodeBase::stepper_stats() const {
   return s;
 }
 
-void ArkodeBase::rebuild(double t0) {
+void SundialsBase::rebuild(double t0) {
   if (memory_ != nullptr) {
     IntegratorStats old = stepper_stats();
     old.explicit_rhs_evals = 0;
@@ -221,12 +267,12 @@ void ArkodeBase::rebuild(double t0) {
   create_stepper(t0);
 }
 
-int ArkodeBase::step(double t_out, bool stop_at_t_out, double* t_reached) {
+int SundialsBase::step(double t_out, bool stop_at_t_out, double* t_reached) {
   if (stop_at_t_out) check_flag(api_.set_stop_time(memory_, t_out), "SetStopTime");
   return api_.evolve(memory_, t_out, y_, t_reached, ARK_ONE_STEP);
 }
 
-void ArkodeBase::reset(double t0, std::span<const double> y0) {
+void SundialsBase::reset(double t0, std::span<const double> y0) {
   if (y0.size() != storage_.size())
     throw std::invalid_argument("integrator '" + name_ + "': reset with a state of size " +
                                 std::to_string(y0.size()) + "; the system has size " +
@@ -244,11 +290,11 @@ void ArkodeBase::reset(double t0, std::span<const double> y0) {
   initialised_ = true;
 }
 
-void ArkodeBase::advance(double t_out, std::span<double> y) {
+void SundialsBase::advance(double t_out, std::span<double> y) {
   output_at(t_out, t_out, y);
 }
 
-void ArkodeBase::advance_interpolated(double t_out, double stop, std::span<double> y) {
+void SundialsBase::advance_interpolated(double t_out, double stop, std::span<double> y) {
   if (!(stop >= t_out) || !std::isfinite(stop))
     throw_bad_time(name_, "stop", stop, "t_out = ", t_out);
   // The Lagrange interpolant is built from the last stored steps: right after a (re)start it
@@ -259,7 +305,7 @@ void ArkodeBase::advance_interpolated(double t_out, double stop, std::span<doubl
   output_at(t_out, adaptive() && steps >= kInterpolantWarmupSteps ? stop : t_out, y);
 }
 
-void ArkodeBase::output_at(double t_out, double stop, std::span<double> y) {
+void SundialsBase::output_at(double t_out, double stop, std::span<double> y) {
   if (!initialised_)
     throw std::logic_error("integrator '" + name_ + "': advance() called before reset()");
   if (y.size() != storage_.size())
@@ -305,7 +351,7 @@ void ArkodeBase::output_at(double t_out, double stop, std::span<double> y) {
   std::copy(dense_storage_.begin(), dense_storage_.end(), y.begin());
 }
 
-int ArkodeBase::march(double t_out, double stop, double* reached, std::string* flag_text) {
+int SundialsBase::march(double t_out, double stop, double* reached, std::string* flag_text) {
   // SUNDIALS 6.4 returns wrong states when ARK_NORMAL mode reaches an output time (its
   // stop-time/interpolation path: a step shortened at the end of a previous step uses stale
   // data, and the Hermite interpolant of the custom tables is wrong). So adaptive methods
@@ -357,7 +403,7 @@ int ArkodeBase::march(double t_out, double stop, double* reached, std::string* f
   return 0;
 }
 
-IntegratorStats ArkodeBase::stats() const {
+IntegratorStats SundialsBase::stats() const {
   IntegratorStats total = retired_;
   if (memory_ != nullptr) {
     IntegratorStats current = stepper_stats();
@@ -370,7 +416,7 @@ IntegratorStats ArkodeBase::stats() const {
   return total;
 }
 
-int ArkodeBase::evaluate(Terms terms, double t, N_Vector y, N_Vector ydot) {
+int SundialsBase::evaluate(Terms terms, double t, N_Vector y, N_Vector ydot) {
   const auto state = view_of(y);
   const auto rate = view_mutable(ydot);
   try {
@@ -423,7 +469,7 @@ int ArkodeBase::evaluate(Terms terms, double t, N_Vector y, N_Vector ydot) {
   return 0;
 }
 
-int ArkodeBase::evaluate_jacobian(double t, N_Vector y, SUNMatrix jacobian, bool all_terms) {
+int SundialsBase::evaluate_jacobian(double t, N_Vector y, SUNMatrix jacobian, bool all_terms) {
   SUNMatZero(jacobian);
   JacobianMatrix view(SM_DATA_B(jacobian), static_cast<std::size_t>(SM_COLUMNS_B(jacobian)),
                       static_cast<std::size_t>(SM_LDIM_B(jacobian)),
@@ -453,24 +499,24 @@ int ArkodeBase::evaluate_jacobian(double t, N_Vector y, SUNMatrix jacobian, bool
   return 0;
 }
 
-int ArkodeBase::rhs_explicit(double t, N_Vector y, N_Vector ydot, void* user_data) {
-  return static_cast<ArkodeBase*>(user_data)->evaluate(Terms::explicit_only, t, y, ydot);
+int SundialsBase::rhs_explicit(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  return static_cast<SundialsBase*>(user_data)->evaluate(Terms::explicit_only, t, y, ydot);
 }
 
-int ArkodeBase::rhs_implicit(double t, N_Vector y, N_Vector ydot, void* user_data) {
-  return static_cast<ArkodeBase*>(user_data)->evaluate(Terms::implicit_only, t, y, ydot);
+int SundialsBase::rhs_implicit(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  return static_cast<SundialsBase*>(user_data)->evaluate(Terms::implicit_only, t, y, ydot);
 }
 
-int ArkodeBase::rhs_both(double t, N_Vector y, N_Vector ydot, void* user_data) {
-  return static_cast<ArkodeBase*>(user_data)->evaluate(Terms::both, t, y, ydot);
+int SundialsBase::rhs_both(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  return static_cast<SundialsBase*>(user_data)->evaluate(Terms::both, t, y, ydot);
 }
 
-void ArkodeBase::error_handler(int error_code, const char* /*module*/, const char* function,
-                               char* message, void* user_data) {
+void SundialsBase::error_handler(int error_code, const char* /*module*/, const char* function,
+                                 char* message, void* user_data) {
   // Warnings (positive codes) are dropped: the failure message reports errors, and
   // warnings such as "t + h = t" precede an error that is reported.
   if (error_code >= 0) return;
-  auto* self = static_cast<ArkodeBase*>(user_data);
+  auto* self = static_cast<SundialsBase*>(user_data);
   self->solver_message_ =
       std::string(function != nullptr ? function : "") + ": " + (message != nullptr ? message : "");
 }

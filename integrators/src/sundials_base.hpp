@@ -1,12 +1,13 @@
 #pragma once
-// Shared machinery of the ARKODE-backed integrators (private to integrators/).
+// Shared machinery of the SUNDIALS-backed integrators (private to integrators/).
 //
 // Owns the SUNContext (one per integrator), the state storage wrapped by N_VMake_Serial,
-// the right-hand-side trampolines, the error capture, and everything ERKStep and ARKStep
-// share: SUNDIALS 6.4 gives the two steppers parallel C functions (ERKStepSetStopTime,
-// ARKStepSetStopTime, ...; 7.0 merges them into ARKodeSetStopTime), so the base drives both
-// through a StepperApi of those functions. A derived class creates its stepper, hands it to
-// `adopt` and adds what only it configures (tables, linear and nonlinear solvers).
+// the right-hand-side trampolines, the error capture, the Newton matrix and solvers, and
+// everything ERKStep, ARKStep and CVODE share: SUNDIALS 6.4 gives the steppers parallel C
+// functions (ERKStepSetStopTime, ARKStepSetStopTime, CVodeSetStopTime, ...; 7.0 merges the
+// ARKODE ones into ARKodeSetStopTime), so the base drives them through a StepperApi of those
+// functions. A derived class creates its stepper, hands it to `adopt` and adds what only it
+// configures (tables, attaching the solvers made by make_newton_solvers).
 //
 // Right-hand sides: the C callbacks view the N_Vector data as spans, count the calls, and
 // turn a C++ exception into an unrecoverable flag (the exception is rethrown from advance())
@@ -15,11 +16,14 @@
 
 #include <arkode/arkode.h>
 #include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
+#include <sundials/sundials_nonlinearsolver.h>
 #include <sundials/sundials_nvector.h>
 
 #include <exception>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "polyseg/integrators/integrator.hpp"
@@ -65,11 +69,11 @@ struct StepperApi {
       &PREFIX##GetDky, &PREFIX##GetReturnFlagName, &PREFIX##Free}
 // clang-format on
 
-class ArkodeBase : public Integrator {
+class SundialsBase : public Integrator {
  public:
-  ~ArkodeBase() override;
-  ArkodeBase(const ArkodeBase&) = delete;
-  ArkodeBase& operator=(const ArkodeBase&) = delete;
+  ~SundialsBase() override;
+  SundialsBase(const SundialsBase&) = delete;
+  SundialsBase& operator=(const SundialsBase&) = delete;
 
   void reset(double t0, std::span<const double> y0) final;
   void advance(double t_out, std::span<double> y) final;
@@ -78,7 +82,7 @@ class ArkodeBase : public Integrator {
   double time() const final { return time_; }
   std::string name() const final { return name_; }
 
-  /// C callbacks; user_data is the ArkodeBase.
+  /// C callbacks; user_data is the SundialsBase.
   static int rhs_explicit(double t, N_Vector y, N_Vector ydot, void* user_data);
   static int rhs_implicit(double t, N_Vector y, N_Vector ydot, void* user_data);
   static int rhs_both(double t, N_Vector y, N_Vector ydot, void* user_data);
@@ -86,14 +90,23 @@ class ArkodeBase : public Integrator {
                             void* user_data);
 
  protected:
-  ArkodeBase(std::string name, const IntegratorSettings& settings, OdeSystem system,
-             const StepperApi& api);
+  SundialsBase(std::string name, const IntegratorSettings& settings, OdeSystem system,
+               const StepperApi& api);
 
   /// Creates the stepper memory at (t0, y_), passes it to `adopt` and configures the rest.
   virtual void create_stepper(double t0) = 0;
-  /// Frees what the derived stepper attached besides its memory (linear-solver objects).
-  /// A derived class with such objects calls free_stepper() in its destructor.
-  virtual void free_solvers() {}
+  /// Frees the solver objects (make_newton_solvers).
+  void free_solvers();
+  /// Bandwidths of the Jacobian the Newton matrix is built from: f_I's, or f_E + f_I's when
+  /// every term is implicit (`all_terms`).
+  std::pair<int, int> jacobian_band(bool all_terms) const;
+  /// The block-tridiagonal solve is exact only when the band holds no entry outside the
+  /// neighbour blocks; dropping real couplings (a wider stencil) stalls Newton.
+  bool uses_block_solver(bool all_terms) const;
+  /// Makes matrix_ (band, with the compiled kernels), solver_ (block-tridiagonal or banded
+  /// LU) and nonlinear_solver_ (the line-searched Newton, damped_newton.hpp) for the stepper
+  /// to attach.
+  void make_newton_solvers(bool all_terms);
   /// Fills the band matrix `jacobian` (zeroed here) from system_.jacobian; a throwing callback
   /// or an entry outside the band gives -1 (the failure message names it), a non-finite entry 1.
   int evaluate_jacobian(double t, N_Vector y, SUNMatrix jacobian, bool all_terms);
@@ -120,6 +133,9 @@ class ArkodeBase : public Integrator {
   SUNContext context_ = nullptr;
   N_Vector y_ = nullptr;
   void* memory_ = nullptr;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver solver_ = nullptr;
+  SUNNonlinearSolver nonlinear_solver_ = nullptr;
 
  private:
   int evaluate(Terms terms, double t, N_Vector y, N_Vector ydot);
