@@ -65,7 +65,8 @@ struct BlockTridiagonal {
   int* pivots_of(long i) { return pivots.data() + i * b; }
 
   /// In-place LU with partial pivoting (whole-row swaps) of the n x n block m; false if
-  /// singular.
+  /// singular. The diagonal keeps the reciprocals of U's pivots: the solves multiply by them
+  /// (a division per unknown and Newton iteration was a third of the solve's time).
   template <int B>
   bool factor(double* m, int* pivot) const {
     const int n = B > 0 ? B : b;
@@ -83,6 +84,7 @@ struct BlockTridiagonal {
         m[r * n + k] = factor_rk;
         for (int c = k + 1; c < n; ++c) m[r * n + c] -= factor_rk * m[k * n + c];
       }
+      m[k * n + k] = inverse_pivot;
     }
     return true;
   }
@@ -106,7 +108,7 @@ struct BlockTridiagonal {
         const double u = m[k * n + j];
         for (int c = 0; c < w; ++c) x[k * w + c] -= u * x[j * w + c];
       }
-      const double inverse_pivot = 1.0 / m[k * n + k];
+      const double inverse_pivot = m[k * n + k];
       for (int c = 0; c < w; ++c) x[k * w + c] *= inverse_pivot;
     }
   }

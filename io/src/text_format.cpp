@@ -80,22 +80,25 @@ std::string xml_escape(std::string_view text) {
   return escaped;
 }
 
-void replace_file(const std::filesystem::path& file, const std::string& content) {
+void write_file(const std::filesystem::path& file, const std::string& content) {
   std::error_code error;
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), error);
+  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
+  stream << content;
+  stream.flush();
+  if (!stream) {
+    const std::string reason = std::strerror(errno);
+    stream.close();
+    std::filesystem::remove(file, error);  // a full disk leaves no partial file behind
+    throw OutputError("cannot write '" + file.string() + "': " + reason);
+  }
+}
+
+void replace_file(const std::filesystem::path& file, const std::string& content) {
   std::filesystem::path temporary = file;
   temporary += ".tmp";
-  {
-    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-    stream << content;
-    stream.flush();
-    if (!stream) {
-      const std::string reason = std::strerror(errno);
-      stream.close();
-      std::filesystem::remove(temporary, error);  // a full disk leaves no partial .tmp behind
-      throw OutputError("cannot write '" + temporary.string() + "': " + reason);
-    }
-  }
+  write_file(temporary, content);
+  std::error_code error;
   std::filesystem::rename(temporary, file, error);
   if (error)
     throw OutputError("cannot rename '" + temporary.string() + "' to '" + file.string() +

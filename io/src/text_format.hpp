@@ -23,6 +23,10 @@ bool is_plain_field(std::string_view text, bool allow_empty);
 /// &, <, >, " and ' replaced by their XML entities.
 std::string xml_escape(std::string_view text);
 
+/// Writes content to file in place (removing it again when the write fails). Creates missing
+/// parent directories. Throws OutputError naming the file.
+void write_file(const std::filesystem::path& file, const std::string& content);
+
 /// Writes content to <file>.tmp, then renames it over file (atomic on POSIX file systems).
 /// Creates missing parent directories. Throws OutputError naming the file.
 void replace_file(const std::filesystem::path& file, const std::string& content);

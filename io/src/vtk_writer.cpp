@@ -129,7 +129,7 @@ void write_vtr(const std::filesystem::path& file, const RectilinearGrid& grid,
   xml += "    </Piece>\n";
   xml += "  </RectilinearGrid>\n";
   xml += "</VTKFile>\n";
-  detail::replace_file(file, xml);
+  detail::write_file(file, xml);
 }
 
 PvdCollection::PvdCollection(std::filesystem::path directory, std::string basename)

@@ -6,12 +6,14 @@
 // thickness `y_thickness` (VTK needs a 3D cell). Face coordinates are given, strictly
 // increasing. A cell field holds nx * nz values, cell (i, k) at index i + nx * k (x fastest,
 // VTK's own cell order). Files are XML with the values in VTK's inline binary format (base64
-// of the doubles: exact, and far cheaper to write than decimal text). Every file is written to a
-// temporary name and renamed into place, so a reader (or a crash) never sees a half-written
-// .vtr or .pvd. The .pvd is rewritten by flush() (the runners call it at every checkpoint and
-// at the end of a run), so it always is a complete, valid collection of the steps a restart
-// from the last checkpoint keeps. NaN/Inf values are refused (OutputError naming field and
-// cell).
+// of the doubles: exact, and far cheaper to write than decimal text). The .pvd is the commit
+// point of a series: flush() (the runners call it at every checkpoint and at the end of a run)
+// writes it to a temporary name and renames it into place, so a reader (or a crash) always
+// finds a complete, valid collection that lists only .vtr files written before it: the steps
+// a restart from the last checkpoint keeps. A .vtr is written in place (a rename per output
+// cost a tenth of the default scene's output time); a step torn by a crash is not listed, and
+// the restart writes it again. NaN/Inf values are refused before anything is written
+// (OutputError naming field and cell).
 #include <filesystem>
 #include <span>
 #include <string>
