@@ -5,9 +5,12 @@
 // within the integrator tolerance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "polyseg/model/chute_model.hpp"
 #include "polyseg/model/scene_reader.hpp"
@@ -127,24 +130,36 @@ TEST(ChuteJacobian, SaysWhyAScenesHasNone) {
   EXPECT_EQ(ChuteModel(quotients).jacobian_name(), "difference quotients");
 }
 
-// The exact and the difference-quotient Newton matrices drive the same solution: the layers'
-// M1/M0 after 8 s agree within the integrator's tolerance.
-TEST(ChuteJacobian, RunEqualsTheDifferenceQuotientRunWithinTolerance) {
-  const Scene exact_scene = load_scene(kCases / "periodic_chute.toml", {"psd.nodes=2"});
-  const Scene quotient_scene =
-      load_scene(kCases / "periodic_chute.toml", {"numerics.jacobian=\"difference_quotient\""});
-  const std::vector<double> a = state_at(exact_scene, 8.0);
-  const std::vector<double> b = state_at(quotient_scene, 8.0);
-  ChuteModel model(exact_scene);
-  CellFields fa, fb;
-  model.fields(a, fa);
-  model.fields(b, fb);
-  double worst = 0.0;
-  for (int c = 0; c < model.cells(); ++c)
-    worst =
-        std::max(worst, std::abs(fa.mean_diameter[c] - fb.mean_diameter[c]) / fb.mean_diameter[c]);
-  // Both are within ~rtol = 1e-5 of the exact solution; a few times that apart.
-  EXPECT_LT(worst, 1e-4);
+// The exact and the difference-quotient Newton matrices drive the same solution, with the
+// scene's BDF and with the ESDIRK path it replaced: after 8 s every cell's M1/M0 lies within
+// the integrator's tolerance of a reference run at rtol 1e-9.
+TEST(ChuteJacobian, RunsEqualTheDifferenceQuotientRunsWithinTolerance) {
+  const auto mean_diameters = [](const std::vector<std::string>& overrides) {
+    const Scene scene = load_scene(kCases / "periodic_chute.toml", overrides);
+    ChuteModel model(scene);
+    CellFields fields;
+    model.fields(state_at(scene, 8.0), fields);
+    return fields.mean_diameter;
+  };
+  const std::vector<double> reference =
+      mean_diameters({"numerics.integrator=\"implicit\"", "numerics.relative_tolerance=1e-9",
+                      "numerics.absolute_tolerance=1e-13"});
+  const std::vector<std::vector<std::string>> settings = {
+      {},
+      {"numerics.jacobian=\"difference_quotient\""},
+      {"numerics.integrator=\"implicit\""},
+      {"numerics.integrator=\"implicit\"", "numerics.jacobian=\"difference_quotient\""}};
+  for (const auto& overrides : settings) {
+    const std::vector<double> d = mean_diameters(overrides);
+    double worst = 0.0;
+    for (std::size_t c = 0; c < d.size(); ++c)
+      worst = std::max(worst, std::abs(d[c] - reference[c]) / reference[c]);
+    std::string label;
+    for (const std::string& o : overrides) label += o + " ";
+    // Within rtol = 1e-5 (measured: 1e-6 for the BDF, 2e-8 for the ESDIRK).
+    EXPECT_LT(worst, 1e-5) << (label.empty() ? "the scene as shipped" : label);
+    EXPECT_GT(worst, 0.0) << "a different integration is not bit-identical to the reference";
+  }
 }
 
 }  // namespace
