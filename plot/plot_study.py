@@ -19,6 +19,7 @@ import os
 import sys
 
 MARKERS = "osD^vP*X<>"
+LINE_STYLES = ("-", "--", ":")
 
 
 def read_rows(path):
@@ -79,7 +80,9 @@ def plot(rows, out_png, time="wall_seconds"):
             if not points:
                 continue
             xs, ys, labels = zip(*points)
-            ax.loglog(xs, ys, marker=MARKERS[index % len(MARKERS)], label=name)
+            # Ten colours; families beyond ten are told apart by line style and marker.
+            ax.loglog(xs, ys, color=f"C{index % 10}", linestyle=LINE_STYLES[index // 10 % 3],
+                      marker=MARKERS[(index + index // 10) % len(MARKERS)], label=name)
             for x, y, label in points:
                 ax.annotate(label, (x, y), textcoords="offset points", xytext=(3, 3), fontsize=7)
         ax.set_xlabel(("CPU" if time == "cpu_seconds" else "wall") + " time [s]")
