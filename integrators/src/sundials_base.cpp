@@ -218,13 +218,17 @@ bool SundialsBase::uses_block_solver(bool all_terms) const {
 void SundialsBase::make_newton_solvers(bool all_terms) {
   const auto n = static_cast<sunindextype>(system_.size);
   const auto [lower, upper] = jacobian_band(all_terms);
-  matrix_ = SUNBandMatrix(n, std::min<sunindextype>(upper, n - 1),
-                          std::min<sunindextype>(lower, n - 1), context_);
+  const auto mu = std::min<sunindextype>(upper, n - 1);
+  const auto ml = std::min<sunindextype>(lower, n - 1);
+  // The block solve needs no room for the band LU's fill-in (mu + ml stored upper diagonals):
+  // half the storage, and half the copy of the saved Jacobian into it at every setup.
+  const bool blocks = uses_block_solver(all_terms);
+  matrix_ =
+      blocks ? SUNBandMatrixStorage(n, mu, ml, mu, context_) : SUNBandMatrix(n, mu, ml, context_);
   if (matrix_ == nullptr) throw std::runtime_error("integrator '" + name_ + "': SUNBandMatrix");
   install_fast_band_ops(matrix_);
-  solver_ = uses_block_solver(all_terms)
-                ? make_block_tridiagonal_solver(n, system_.block_size, context_)
-                : SUNLinSol_Band(y_, matrix_, context_);
+  solver_ = blocks ? make_block_tridiagonal_solver(n, system_.block_size, context_)
+                   : SUNLinSol_Band(y_, matrix_, context_);
   if (solver_ == nullptr)
     throw std::runtime_error("integrator '" + name_ + "': creating the linear solver failed");
   nonlinear_solver_ = make_damped_newton(y_, context_);
