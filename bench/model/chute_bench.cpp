@@ -59,7 +59,7 @@ BENCHMARK(default_scene)
 // The cost per step against the number of cells, one refinement further (n = 2 only: n = 4
 // on 600 cells takes ~10 s).
 BENCHMARK(default_scene)
-    ->ArgsProduct({{600}, {2}, {1, 0}, {1, 0}})
+    ->ArgsProduct({{600}, {2, 4}, {1, 0}, {1, 0}})
     ->ArgNames({"nz", "n", "jac", "bdf"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)

@@ -1,9 +1,9 @@
-// CVODE-based integrator: variable-order, variable-step BDF (orders 1-5) with every term
+// CVODE-based integrator: variable-order, variable-step BDF (orders 1-3) with every term
 // implicit, the block-tridiagonal or band direct solve and the line-searched Newton.
 //
 // Why a multistep method besides the ESDIRK: a BDF step solves one nonlinear system where
 // ESDIRK4(3)6L solves five, and its Jacobian serves many steps, so on the default chute scene
-// a step costs 1.4 right-hand sides instead of 21 and the run a fifth of the Jacobians
+// a step costs 1.3 right-hand sides instead of 21 and the run a fifth of the Jacobians
 // (docs/performance.md).
 //
 // Jacobian reuse (CVODE's rule, kept): the Newton matrix I - gamma J is rebuilt from the saved
@@ -25,6 +25,15 @@
 namespace polyseg::integrators::detail {
 
 namespace {
+
+// Orders up to 3: BDF3 is stable up to 86 degrees from the negative real axis, BDF4 and BDF5
+// only to 73 and 51. The segregation fluxes give the coupled column eigenvalues off the real
+// axis, and at orders 4 and 5 the steps were bounded by stability (error-test failures, order
+// drops), not accuracy: over the chute benchmark's 75-600 cells and 2 and 4 nodes, orders 1-3
+// took 0.49-0.66 of the CPU time of orders 1-5, every configuration faster, with the layer
+// errors within the tolerance (docs/performance.md). CVODE's stability-limit detection on
+// orders 1-5 recovered a little of it (0.87).
+constexpr int kMaxOrder = 3;
 
 int cvode_set_fixed_step(void*, sunrealtype) {
   return CV_ILL_INPUT;
@@ -48,7 +57,8 @@ const StepperApi kCvode{"CVode",
                         &CVodeGetCurrentStep,
                         &CVodeGetDky,
                         &CVodeGetReturnFlagName,
-                        &CVodeFree};
+                        &CVodeFree,
+                        0};
 
 class BdfIntegrator final : public SundialsBase {
  public:
@@ -62,6 +72,7 @@ class BdfIntegrator final : public SundialsBase {
     set_tolerances();
     attach_solvers();
     set_step_limits();
+    check_flag(CVodeSetMaxOrd(memory_, kMaxOrder), "SetMaxOrd");
   }
 
   void attach_solvers() {

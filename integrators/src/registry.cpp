@@ -62,9 +62,9 @@ const std::vector<Entry>& registry() {
                                  ArkTables{0, nullptr, &detail::esdirk436_table, 4});
        }},
       {{"bdf",
-        "CVODE, adaptive variable-order BDF 1-5 (one Newton solve a step, Newton matrix reused "
+        "CVODE, adaptive variable-order BDF 1-3 (one Newton solve a step, Jacobian reused "
         "over steps); all terms implicit",
-        false, true, 5},
+        false, true, 3},
        [](const auto& s, OdeSystem o) { return detail::make_bdf("bdf", s, std::move(o)); }},
       {{"explicit-euler", "ERKStep, fixed-step forward Euler; all terms explicit", true, false, 1},
        [](const auto& s, OdeSystem o) {

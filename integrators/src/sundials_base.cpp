@@ -18,10 +18,6 @@ namespace polyseg::integrators::detail {
 
 namespace {
 
-/// Steps after a (re)start before outputs are interpolated: the Lagrange interpolant then
-/// holds four states, a cubic, the order of the embedded error estimate of the 4(3) pairs.
-constexpr long kInterpolantWarmupSteps = 3;
-
 /// "integrator 'NAME': WHAT = VALUE must be finite and >= BOUND_NAME BOUND".
 [[noreturn]] void throw_bad_time(const std::string& name, const char* what, double value,
                                  const char* bound_name, double bound) {
@@ -301,12 +297,13 @@ void SundialsBase::advance(double t_out, std::span<double> y) {
 void SundialsBase::advance_interpolated(double t_out, double stop, std::span<double> y) {
   if (!(stop >= t_out) || !std::isfinite(stop))
     throw_bad_time(name_, "stop", stop, "t_out = ", t_out);
-  // The Lagrange interpolant is built from the last stored steps: right after a (re)start it
-  // has too few for the method's order (linear after one step, an error ~h^2 where the
-  // steps are tolerance-sized), so outputs within the first steps are landed on exactly.
+  // ARKODE's Lagrange interpolant is built from the last stored steps: right after a
+  // (re)start it has too few for the method's order (linear after one step, an error ~h^2
+  // where the steps are tolerance-sized), so outputs within its first steps are landed on
+  // exactly (StepperApi::interpolant_warmup_steps).
   long steps = 0;
   if (adaptive()) api_.get_num_steps(memory_, &steps);
-  output_at(t_out, adaptive() && steps >= kInterpolantWarmupSteps ? stop : t_out, y);
+  output_at(t_out, adaptive() && steps >= api_.interpolant_warmup_steps ? stop : t_out, y);
 }
 
 void SundialsBase::output_at(double t_out, double stop, std::span<double> y) {

@@ -54,6 +54,11 @@ struct StepperApi {
   int (*get_dky)(void*, sunrealtype, int, N_Vector);
   char* (*get_return_flag_name)(long);
   void (*free)(void**);
+  /// Steps after a (re)start before outputs are read from the dense output instead of being
+  /// landed on: ARKODE's Lagrange interpolant is built from the last stored steps and holds
+  /// four states, a cubic (the order of the 4(3) pairs' error estimate), after 3; CVODE's
+  /// Nordsieck history is the interpolant of the current order from the first step on.
+  long interpolant_warmup_steps;
 };
 
 /// The StepperApi of the module whose functions start with PREFIX (ERKStep or ARKStep): the
@@ -66,7 +71,7 @@ struct StepperApi {
       &PREFIX##SetMaxStep, &PREFIX##SetInitStep, &PREFIX##SetFixedStep,                   \
       &PREFIX##SetStopTime, &PREFIX##Evolve, &PREFIX##GetNumSteps,                          \
       &PREFIX##GetNumErrTestFails, &PREFIX##GetLastStep, &PREFIX##GetCurrentStep,           \
-      &PREFIX##GetDky, &PREFIX##GetReturnFlagName, &PREFIX##Free}
+      &PREFIX##GetDky, &PREFIX##GetReturnFlagName, &PREFIX##Free, 3}
 // clang-format on
 
 class SundialsBase : public Integrator {
