@@ -1,16 +1,11 @@
 // ARKStep-based integrators: additive (IMEX) or diagonally implicit Runge-Kutta methods with
-// a band direct linear solver and ARKODE's difference-quotient band Jacobian.
+// the shared Newton solvers (sundials_base.hpp) and the system's, the block or ARKODE's
+// difference-quotient band Jacobian.
 #include <arkode/arkode_arkstep.h>
-#include <sunlinsol/sunlinsol_band.h>
-#include <sunmatrix/sunmatrix_band.h>
 
-#include <algorithm>
 #include <utility>
 
 #include "block_jacobian.hpp"
-#include "block_tridiagonal_solver.hpp"
-#include "damped_newton.hpp"
-#include "fast_kernels.hpp"
 #include "kinds.hpp"
 #include "sundials_base.hpp"
 
@@ -54,9 +49,7 @@ class ArkIntegrator final : public SundialsBase {
   void create_stepper(double t0) override {
     ARKRhsFn fe = has_explicit() ? &SundialsBase::rhs_explicit : nullptr;
     ARKRhsFn fi = nullptr;
-    if (has_implicit())
-      fi =
-          treatment_ == Treatment::implicit ? &SundialsBase::rhs_both : &SundialsBase::rhs_implicit;
+    if (has_implicit()) fi = all_terms() ? &SundialsBase::rhs_both : &SundialsBase::rhs_implicit;
     adopt(ARKStepCreate(fe, fi, t0, y_, context_));
     // Tolerances also drive the Newton convergence test of fixed-step implicit methods.
     set_tolerances();

@@ -33,12 +33,13 @@ namespace polyseg::integrators::detail {
 /// Which terms a right-hand-side callback evaluates.
 enum class Terms { explicit_only, implicit_only, both };
 
-/// The functions of one ARKODE stepper module (ERKStep or ARKStep) that the base calls.
+/// The functions of one stepper module (ERKStep, ARKStep or CVODE) that the base calls.
 struct StepperApi {
-  const char* prefix;  ///< "ERKStep" or "ARKStep": completes the call names in errors
+  const char* prefix;  ///< "ERKStep", "ARKStep" or "CVode": completes the call names in errors
+  /// CVErrHandlerFn is the same function type as ARKErrHandlerFn.
   int (*set_err_handler_fn)(void*, ARKErrHandlerFn, void*);
   int (*set_user_data)(void*, void*);
-  int (*set_interpolant_type)(void*, int);
+  int (*set_interpolant_type)(void*, int);  ///< nullptr: the stepper has one interpolant
   int (*set_max_num_steps)(void*, long);
   int (*ss_tolerances)(void*, sunrealtype, sunrealtype);
   int (*sv_tolerances)(void*, sunrealtype, N_Vector);
@@ -61,8 +62,9 @@ struct StepperApi {
   long interpolant_warmup_steps;
 };
 
-/// The StepperApi of the module whose functions start with PREFIX (ERKStep or ARKStep): the
-/// two modules name their shared functions alike, so one list serves both.
+/// The StepperApi of the ARKODE module whose functions start with PREFIX (ERKStep or
+/// ARKStep): the two modules name their shared functions alike, so one list serves both
+/// (CVODE's differ: bdf_integrator.cpp lists them).
 // clang-format off
 #define POLYSEG_STEPPER_API(PREFIX)                                                        \
   ::polyseg::integrators::detail::StepperApi{                                              \
@@ -100,8 +102,6 @@ class SundialsBase : public Integrator {
 
   /// Creates the stepper memory at (t0, y_), passes it to `adopt` and configures the rest.
   virtual void create_stepper(double t0) = 0;
-  /// Frees the solver objects (make_newton_solvers).
-  void free_solvers();
   /// Bandwidths of the Jacobian the Newton matrix is built from: f_I's, or f_E + f_I's when
   /// every term is implicit (`all_terms`).
   std::pair<int, int> jacobian_band(bool all_terms) const;
@@ -143,6 +143,8 @@ class SundialsBase : public Integrator {
   SUNNonlinearSolver nonlinear_solver_ = nullptr;
 
  private:
+  /// Frees the solver objects (make_newton_solvers).
+  void free_solvers();
   int evaluate(Terms terms, double t, N_Vector y, N_Vector ydot);
   void rebuild(double t0);
   /// Takes one step (ARK_ONE_STEP) toward t_out; with `stop_at_t_out` the step is limited to

@@ -9,13 +9,14 @@
 //  - The Jacobian of the implicitly treated terms is the system's own (OdeSystem::jacobian,
 //    e.g. exact) when it gives one, else approximated by difference quotients in band form:
 //    `lower_bandwidth`/`upper_bandwidth` bound d f_I/dy. Methods that treat ALL terms implicitly
-//    ("implicit", "implicit-euler") use `full_lower_bandwidth` / `full_upper_bandwidth` for d(f_E +
-//    f_I)/dy (-1: same as the f_I band). A band narrower than the true coupling gives an
+//    ("implicit", "implicit-euler", "bdf") use `full_lower_bandwidth` / `full_upper_bandwidth` for
+//    d(f_E + f_I)/dy (-1: same as the f_I band). A band narrower than the true coupling gives an
 //    approximate Newton matrix: still the right answer when the iteration converges, just more
 //    iterations. `block_size` selects a block-tridiagonal Newton solve (and difference quotients
 //    coloured by three blocks) when the band the method uses fits in the neighbour blocks. Newton
 //    is line-searched (a saturating stiff term, as the regularised mu(I) stress, makes the full
-//    step overshoot); the adaptive implicit methods form a new Jacobian every step.
+//    step overshoot); the adaptive Runge-Kutta methods form a new Jacobian every step, "bdf"
+//    keeps one over steps (CVODE's rule, bdf_integrator.cpp).
 //  - Methods are selected by name (integrator_names()); unknown names and inconsistent
 //    settings throw std::invalid_argument naming the setting, the value and what is allowed.
 //  - advance() integrates to t_out exactly (the last step is shortened to land on it) and
@@ -26,8 +27,9 @@
 //    integrator's own diagnostics are never printed.
 //  - Statistics are cumulative since construction (reset() does not clear them).
 //
-// The implementation uses SUNDIALS ARKODE (ERKStep, ARKStep; band or block-tridiagonal direct
-// linear solver, our line-searched Newton); no SUNDIALS type appears in this header.
+// The implementation uses SUNDIALS ARKODE (ERKStep, ARKStep) and CVODE (band or
+// block-tridiagonal direct linear solver, our line-searched Newton); no SUNDIALS type appears
+// in this header.
 #include <functional>
 #include <memory>
 #include <span>
@@ -88,16 +90,16 @@ struct OdeSystem {
   int full_upper_bandwidth = -1;  ///< -1 = upper_bandwidth
   /// > 0: the unknowns come in blocks of this many (a 1D grid with block_size unknowns per
   /// cell; needs size % block_size == 0 and both bandwidths >= 2 block_size - 1). When the
-  /// band a method's Newton matrix uses (f_I's, or the full one for "implicit" and
-  /// "implicit-euler") is at most 2 block_size - 1 wide, i.e. the Jacobian is exactly block
-  /// tridiagonal, Newton systems are solved by block LU (block Thomas), several times cheaper
+  /// band a method's Newton matrix uses (f_I's, or the full one for "implicit",
+  /// "implicit-euler" and "bdf") is at most 2 block_size - 1 wide, i.e. the Jacobian is exactly
+  /// block tridiagonal, Newton systems are solved by block LU (block Thomas), several times cheaper
   /// than the banded LU; otherwise the banded LU. 0 = banded LU.
   int block_size = 0;
 };
 
 struct IntegratorSettings {
-  /// One of integrator_names(): "explicit", "imex", "implicit" (adaptive), "explicit-euler",
-  /// "ssp-rk3", "imex-euler", "implicit-euler", "fixed-imex" (fixed step).
+  /// One of integrator_names(): "explicit", "imex", "imex3", "implicit", "bdf" (adaptive),
+  /// "explicit-euler", "ssp-rk3", "imex-euler", "implicit-euler", "fixed-imex" (fixed step).
   std::string method = "imex";
   /// Error-test tolerances of the adaptive methods; they also set the Newton convergence test
   /// of every implicit method.
