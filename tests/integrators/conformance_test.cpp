@@ -302,5 +302,36 @@ INSTANTIATE_TEST_SUITE_P(Registered, EveryIntegrator, ::testing::ValuesIn(integr
                            return name;
                          });
 
+// The BDF's Jacobian reuse: where Newton converges at once (a linear problem) it keeps its
+// Jacobian over many steps (CVODE re-evaluates it after 51 steps or a failure) and its Newton
+// matrix over several (rebuilt when gamma changed by 30 %, or after 20 steps).
+TEST(JacobianReuse, BdfKeepsItsJacobianOverSteps) {
+  DiffusionProblem problem;
+  problem.points = 40;
+  problem.mode = 1;
+  problem.kappa = 1e4;
+  OdeSystem system;
+  system.size = problem.points;
+  system.implicit_part = problem.laplacian();
+  system.lower_bandwidth = 1;
+  system.upper_bandwidth = 1;
+  IntegratorSettings settings;
+  settings.method = "bdf";
+  settings.relative_tolerance = 1e-8;
+  settings.absolute_tolerance = 1e-12;
+  auto integrator = make_integrator(settings, system);
+  std::vector<double> y = problem.eigenvector();
+  integrator->reset(0.0, y);
+  integrator->advance(0.05, y);
+  const IntegratorStats stats = integrator->stats();
+  ASSERT_GT(stats.steps, 100);
+  EXPECT_LE(stats.jacobian_evals, stats.steps / 20) << "steps " << stats.steps;
+  EXPECT_LE(stats.linear_setups, stats.steps / 4) << "steps " << stats.steps;
+  const double amplitude = std::exp(problem.eigenvalue() * 0.05);
+  const std::vector<double> v = problem.eigenvector();
+  for (int j = 0; j < problem.points; ++j)
+    EXPECT_NEAR(y[j], amplitude * v[j], 1e-5 * amplitude) << "point " << j;
+}
+
 }  // namespace
 }  // namespace polyseg::integrators
