@@ -3,6 +3,7 @@
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_band.h>
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <type_traits>
@@ -51,18 +52,20 @@ auto with_block_size(int b, Body body) {
 /// Factors of the block Thomas algorithm, row-major b x b blocks per block row i, with
 /// D'_i = D_i - A_i G_{i-1} the reduced diagonal block (A_i couples block i to block i-1,
 /// C_i block i to block i+1):
-///  factors[i], pivots[i]: the LU of D'_i (partial pivoting, as LAPACK's getrf);
-///  lower[i]: A_i, copied out of the band;  gain[i]: G_i = D'_i^{-1} C_i.
-/// Setup costs b^3 / 3 (LU) + 2 b^3 (A G and G) multiply-adds per block; no inverse is
-/// formed, the solve substitutes with the LU (3 b^2 per block, as products with inverses).
+///  inverse[i]: D'_i^{-1};  lower[i]: A_i, copied out of the band;  gain[i]: G_i = D'_i^{-1} C_i.
+/// Setup: the LU of D'_i (b^3 / 3), then G_i and D'_i^{-1} by substitution and A_i G_{i-1}
+/// (3 b^3 multiply-adds a block). The solve is then three block products a block row: a BDF
+/// solves ~5x more often than it sets up, and the products' independent rows ran twice as fast
+/// as the substitutions' dependent chains.
 struct BlockTridiagonal {
   long blocks = 0;
   int b = 0;
-  std::vector<double> factors, lower, gain;
-  std::vector<int> pivots;
+  std::vector<double> inverse, lower, gain;
+  std::vector<double> reduced, identity;  // one block each: D'_i (factorised), I
+  std::vector<int> pivots;                // of the factorised D'_i
+  std::vector<double> work;               // one block row of the solve
 
   double* block(std::vector<double>& v, long i) { return v.data() + i * b * b; }
-  int* pivots_of(long i) { return pivots.data() + i * b; }
 
   /// In-place LU with partial pivoting (whole-row swaps) of the n x n block m; false if
   /// singular. The diagonal keeps the reciprocals of U's pivots: the solves multiply by them
@@ -132,8 +135,8 @@ struct BlockTridiagonal {
     const int n = B > 0 ? B : b;
     double* const* columns = SUNBandMatrix_Cols(a);
     const long stored_upper = SUNBandMatrix_StoredUpperBandwidth(a);
+    double* d = reduced.data();
     for (long i = 0; i < blocks; ++i) {
-      double* d = block(factors, i);
       read_block<B>(columns, stored_upper, i, 0, d);
       if (i > 0) {
         const double* g = block(gain, i - 1);
@@ -145,11 +148,14 @@ struct BlockTridiagonal {
             for (int c = 0; c < n; ++c) d[r * n + c] -= ark * g[k * n + c];
           }
       }
-      if (!factor<B>(d, pivots_of(i))) return SUNLS_LUFACT_FAIL;
+      if (!factor<B>(d, pivots.data())) return SUNLS_LUFACT_FAIL;
+      double* inv = block(inverse, i);
+      std::copy(identity.begin(), identity.end(), inv);
+      lu_solve<B, B>(d, pivots.data(), inv);
       if (i + 1 < blocks) {
         double* g = block(gain, i);
         read_block<B>(columns, stored_upper, i, 1, g);
-        lu_solve<B, B>(d, pivots_of(i), g);
+        lu_solve<B, B>(d, pivots.data(), g);
       }
     }
     return SUNLS_SUCCESS;
@@ -162,10 +168,12 @@ struct BlockTridiagonal {
   template <int B>
   void solve_fixed(double* x) {
     const int n = B > 0 ? B : b;
+    double* t = work.data();
     for (long i = 0; i < blocks; ++i) {
       double* xi = x + i * n;
       if (i > 0) multiply<B, true>(block(lower, i), xi - n, xi, n);
-      lu_solve<B, 1>(block(factors, i), pivots_of(i), xi);
+      for (int r = 0; r < n; ++r) t[r] = xi[r];
+      multiply<B, false>(block(inverse, i), t, xi, n);
     }
     for (long i = blocks - 2; i >= 0; --i) {
       double* xi = x + i * n;
@@ -223,10 +231,16 @@ SUNLinearSolver make_block_tridiagonal_solver(long size, int block_size, SUNCont
   data->blocks = size / block_size;
   data->b = block_size;
   const auto entries = static_cast<std::size_t>(size) * block_size;
-  data->factors.resize(entries);
+  data->inverse.resize(entries);
   data->lower.resize(entries);
   data->gain.resize(entries);
-  data->pivots.resize(static_cast<std::size_t>(size));
+  const auto block_entries = static_cast<std::size_t>(block_size) * block_size;
+  data->reduced.resize(block_entries);
+  data->identity.assign(block_entries, 0.0);
+  for (int k = 0; k < block_size; ++k)
+    data->identity[static_cast<std::size_t>(k) * (block_size + 1)] = 1.0;
+  data->pivots.resize(static_cast<std::size_t>(block_size));
+  data->work.resize(static_cast<std::size_t>(block_size));
   s->content = data;
   s->ops->gettype = get_type;
   s->ops->getid = get_id;
