@@ -130,13 +130,14 @@ void CsvWriter::write_row(std::span<const double> values) {
   if (values.size() != columns_.size())
     throw OutputError(describe(file_) + ": row has " + std::to_string(values.size()) +
                       " values, the header has " + std::to_string(columns_.size()) + " columns");
-  std::string line;
+  // One buffer for every row: a row allocated its own string before.
+  line_.clear();
   for (std::size_t c = 0; c < values.size(); ++c) {
-    if (c) line += ',';
-    append_number(line, values[c], c);
+    if (c) line_ += ',';
+    append_number(line_, values[c], c);
   }
-  line += '\n';
-  write_line(line);
+  line_ += '\n';
+  write_line(line_);
   ++rows_;
 }
 

@@ -71,6 +71,7 @@ class CsvWriter {
   std::filesystem::path file_;
   std::vector<CsvColumn> columns_;
   std::ofstream stream_;
+  std::string line_;  // the row being written
   std::size_t rows_ = 0;
 };
 
