@@ -61,11 +61,7 @@ TEST_P(EveryIntegrator, StiffDiffusionMatchesTheExactEigenSolution) {
   // explicit methods get a non-stiff copy so the same check runs.
   problem.kappa = info.implicit_terms ? 1e4 : 10.0;
   const double t_end = info.implicit_terms ? 0.02 : 2.0;
-  OdeSystem system;
-  system.size = problem.points;
-  system.implicit_part = problem.laplacian();
-  system.lower_bandwidth = 1;
-  system.upper_bandwidth = 1;
+  const OdeSystem system = problem.system();
   IntegratorSettings settings;
   settings.method = info.name;
   settings.relative_tolerance = 1e-8;
@@ -310,16 +306,11 @@ TEST(JacobianReuse, BdfKeepsItsJacobianOverSteps) {
   problem.points = 40;
   problem.mode = 1;
   problem.kappa = 1e4;
-  OdeSystem system;
-  system.size = problem.points;
-  system.implicit_part = problem.laplacian();
-  system.lower_bandwidth = 1;
-  system.upper_bandwidth = 1;
   IntegratorSettings settings;
   settings.method = "bdf";
   settings.relative_tolerance = 1e-8;
   settings.absolute_tolerance = 1e-12;
-  auto integrator = make_integrator(settings, system);
+  auto integrator = make_integrator(settings, problem.system());
   std::vector<double> y = problem.eigenvector();
   integrator->reset(0.0, y);
   integrator->advance(0.05, y);

@@ -50,6 +50,15 @@ struct DiffusionProblem {
       }
     };
   }
+  /// The tridiagonal system y' = kappa L y, as the stiff (implicit) part.
+  OdeSystem system() const {
+    OdeSystem s;
+    s.size = static_cast<std::size_t>(points);
+    s.implicit_part = laplacian();
+    s.lower_bandwidth = 1;
+    s.upper_bandwidth = 1;
+    return s;
+  }
 };
 
 /// Amplitude c(t) of c' = lambda c + cos t, c(0) = c0 (the IMEX forcing problem).
