@@ -162,7 +162,15 @@ int band_scale_add_identity(double c, SUNMatrix m) {
   return 0;
 }
 
-SUNMatrix band_clone(SUNMatrix m);
+/// The library's clone takes the library's ops (SUNBandMatrixStorage): the saved Jacobian
+/// the linear-solver interfaces clone from the Newton matrix, whose copy into the Newton
+/// matrix runs every setup, then missed the compiled kernels.
+SUNMatrix band_clone(SUNMatrix m) {
+  SUNMatrix copy = SUNBandMatrixStorage(SM_COLUMNS_B(m), SM_UBAND_B(m), SM_LBAND_B(m),
+                                        SM_SUBAND_B(m), m->sunctx);
+  if (copy != nullptr) install_fast_band_ops(copy);
+  return copy;
+}
 
 }  // namespace
 
@@ -185,18 +193,6 @@ void install_fast_vector_ops(N_Vector v) {
   ops->nvscaleaddmulti = scale_add_multi;
   ops->nvdotprodmulti = dot_multi;
 }
-
-namespace {
-/// The library's clone takes the library's ops (SUNBandMatrixStorage): the saved Jacobian
-/// the linear-solver interfaces clone from the Newton matrix, whose copy into the Newton
-/// matrix runs every setup, then missed the compiled kernels.
-SUNMatrix band_clone(SUNMatrix m) {
-  SUNMatrix copy = SUNBandMatrixStorage(SM_COLUMNS_B(m), SM_UBAND_B(m), SM_LBAND_B(m),
-                                        SM_SUBAND_B(m), m->sunctx);
-  if (copy != nullptr) install_fast_band_ops(copy);
-  return copy;
-}
-}  // namespace
 
 void install_fast_band_ops(SUNMatrix m) {
   m->ops->clone = band_clone;

@@ -92,16 +92,7 @@ void TransportOperator::fill_state(LocalState& state, const double* phi, const d
   state.nodes = nodes_;
   state.weights = {phi, static_cast<std::size_t>(nodes_)};
   state.node_sizes = {xi, static_cast<std::size_t>(nodes_)};
-  double m[4] = {0, 0, 0, 0};
-  for (int a = 0; a < nodes_; ++a) {
-    const double x = xi[a];
-    m[0] += phi[a];
-    m[1] += phi[a] * x;
-    m[2] += phi[a] * x * x;
-    m[3] += phi[a] * x * x * x;
-  }
-  std::copy(m, m + 4, state.moments);
-  state.mean_diameter = m[0] > 0.0 && m[1] > 0.0 ? m[1] / m[0] : 0.0;
+  set_moments(state);
   state.shear_rate = shear;
   state.pressure = pressure;
   state.gravity = constants_.gravity;

@@ -53,15 +53,7 @@ BasicLocalState<Dual<N>> seeded_state(const LocalState& state, Dual<N>* phi, Dua
   }
   s.weights = {phi, static_cast<std::size_t>(n)};
   s.node_sizes = {xi, static_cast<std::size_t>(n)};
-  for (int a = 0; a < n; ++a) {
-    const Dual<N>& x = xi[a];
-    s.moments[0] += phi[a];
-    s.moments[1] += phi[a] * x;
-    s.moments[2] += phi[a] * x * x;
-    s.moments[3] += phi[a] * x * x * x;
-  }
-  s.mean_diameter =
-      s.moments[0] > 0.0 && s.moments[1] > 0.0 ? s.moments[1] / s.moments[0] : Dual<N>(0.0);
+  set_moments(s);
   s.shear_rate = Dual<N>::variable(state.shear_rate, 2 * n);
   s.pressure = Dual<N>::variable(state.pressure, 2 * n + 1);
   s.gravity = state.gravity;

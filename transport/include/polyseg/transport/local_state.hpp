@@ -35,4 +35,21 @@ struct BasicLocalState {
 
 using LocalState = BasicLocalState<double>;
 
+/// Sets moments M_0..M_3 and mean_diameter (the contract above) from the state's weights and
+/// node sizes, for the double state and its dual lift alike.
+template <class Scalar>
+void set_moments(BasicLocalState<Scalar>& state) {
+  Scalar m[4] = {0, 0, 0, 0};
+  for (int a = 0; a < state.nodes; ++a) {
+    const Scalar& phi = state.weights[a];
+    const Scalar& x = state.node_sizes[a];
+    m[0] += phi;
+    m[1] += phi * x;
+    m[2] += phi * x * x;
+    m[3] += phi * x * x * x;
+  }
+  for (int k = 0; k < 4; ++k) state.moments[k] = m[k];
+  state.mean_diameter = m[0] > 0.0 && m[1] > 0.0 ? m[1] / m[0] : Scalar(0.0);
+}
+
 }  // namespace polyseg::transport
